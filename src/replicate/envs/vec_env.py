@@ -1,0 +1,115 @@
+"""A natively batched stable-baselines3 VecEnv: E forests × N drones, one sub-env per drone."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices
+
+from replicate.world.config import WorldConfig
+from replicate.world.forest import Forests
+from replicate.world.swarm import TEACHER_OBS_DIM, Outcome, SwarmWorld, student_obs_dim
+
+OBSERVATION_KINDS = ("teacher", "student")
+
+
+def check_observation_kind(observation: str) -> None:
+    """Raise ``ValueError`` unless ``observation`` is 'teacher' or 'student'."""
+    if observation not in OBSERVATION_KINDS:
+        raise ValueError(f"observation must be one of {OBSERVATION_KINDS}, got {observation!r}")
+
+
+def observation_space(config: WorldConfig, observation: str) -> gym.spaces.Box:
+    """The Box of one drone's teacher (40) or student (214) observation."""
+    check_observation_kind(observation)
+    dim = TEACHER_OBS_DIM if observation == "teacher" else student_obs_dim(config)
+    return gym.spaces.Box(-np.inf, np.inf, (dim,), np.float32)
+
+
+ACTION_SPACE = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
+"""world-frame acceleration command, scaled by the 15 m/s^2 limit"""
+
+
+class SwarmVecEnv(VecEnv):
+    """Sub-env ``e * N + i`` is drone ``i`` of swarm ``e``; drones respawn as their episodes end.
+
+    Each step returns, for a drone whose episode ended, ``info["terminal_observation"]``,
+    ``info["TimeLimit.truncated"]`` (True only when the swarm's time limit cut it short) and
+    ``info["outcome"]`` (an :class:`Outcome` name); the observation returned is then the one
+    after the respawn, as SB3 expects.
+    """
+
+    def __init__(self, config: WorldConfig, forests: Forests, n_envs: int = 50,
+                 observation: str = "teacher", seed: int | None = None):
+        """
+        :param config: the world
+        :param forests: the training forests to draw from
+        :param n_envs: number of swarms (forests) stepped together
+        :param observation: 'teacher' (privileged, 40) or 'student' (vision, 214)
+        :param seed: seed of the resets
+        """
+        check_observation_kind(observation)
+        self.world = SwarmWorld(config, forests, n_envs, seed=seed, respawn=True)
+        self.kind = observation
+        self.config = config
+        self.render_mode = None
+        super().__init__(n_envs * config.n_drones, observation_space(config, observation),
+                         ACTION_SPACE)
+        self._actions: np.ndarray | None = None
+
+    def reset(self) -> np.ndarray:
+        if self._seeds[0] is not None:
+            self.world.seed(self._seeds[0])
+        self._reset_seeds()
+        self.world.reset()
+        self.reset_infos = [{} for _ in range(self.num_envs)]
+        return self._observe()
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = np.asarray(actions, dtype=np.float64).reshape(
+            self.world.n_envs, self.world.n_drones, 3)
+
+    def step_wait(self):
+        world = self.world
+        result = world.step(self._actions)
+        done = result.terminated | result.truncated
+        obs = self._observe()
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        flat_done = done.reshape(-1)
+        if flat_done.any():
+            outcome = result.outcome.reshape(-1)
+            truncated = result.truncated.reshape(-1)
+            for k in np.flatnonzero(flat_done):
+                infos[k] = {"terminal_observation": obs[k].copy(),
+                            "TimeLimit.truncated": bool(truncated[k]),
+                            "outcome": Outcome(outcome[k]).name}
+            world.spawn(done)
+            world.reset(world.steps >= self.config.max_steps)
+            # Only swarms with a respawned drone see anything new (o_swarm included).
+            envs = np.flatnonzero(done.any(axis=1))
+            n = world.n_drones
+            obs.reshape(world.n_envs, n, -1)[envs] = world.observation(self.kind, envs)
+        return obs, result.reward.reshape(-1).astype(np.float32), flat_done, infos
+
+    def _observe(self) -> np.ndarray:
+        return self.world.observation(self.kind).reshape(self.num_envs, -1)
+
+    def close(self) -> None:
+        pass
+
+    # SB3's attribute plumbing: every sub-env shares this object's attributes.
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        return [getattr(self, attr_name) for _ in self._get_indices(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        setattr(self, attr_name, value)
+
+    def env_method(self, method_name: str, *method_args, indices: VecEnvIndices = None,
+                   **method_kwargs) -> list[Any]:
+        method = getattr(self, method_name)
+        return [method(*method_args, **method_kwargs) for _ in self._get_indices(indices)]
+
+    def env_is_wrapped(self, wrapper_class, indices: VecEnvIndices = None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]

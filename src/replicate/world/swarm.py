@@ -1,0 +1,243 @@
+"""E swarms of N drones, each in its own forest, stepped together as arrays.
+
+The state is plain arrays with (env, drone) as the leading dimensions; resets are masks. Two
+modes decide what happens to a drone whose episode ends while its swarm flies on:
+
+- ``respawn=True`` (training): it starts again at its slot on the start line of the same
+  forest, so every drone yields a transition every step as a VecEnv requires. The forest is
+  redrawn when the swarm's clock reaches the time limit.
+- ``respawn=False`` (evaluation, PettingZoo): it leaves the world: it no longer moves, collides
+  or earns reward, and the others keep seeing it where it stopped.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+
+from replicate.world.camera import depth_features_batched
+from replicate.world.config import WorldConfig
+from replicate.world.dynamics import integrate, scale_action
+from replicate.world.forest import Forests
+from replicate.world.proximity import query_cylinders, query_drones
+from replicate.world import reward as R
+
+TEACHER_OBS_DIM = 40
+"""o_quad (10) + o_obs (18) + o_swarm (12)"""
+
+
+def student_obs_dim(config: WorldConfig) -> int:
+    """o_quad (10) + o_swarm (3 (N-1)) + o_depth (pooled pixels): 214 for the paper's setup."""
+    rows, cols = config.camera.pooled_shape
+    return 10 + 3 * (config.n_drones - 1) + rows * cols
+
+
+class Outcome(IntEnum):
+    """How a drone's step ended."""
+
+    FLYING = 0
+    GOAL = 1
+    CYLINDER = 2
+    DRONE = 3
+    OUT_OF_MAP = 4
+    TIME_OUT = 5
+
+
+@dataclass
+class StepResult:
+    """What one step of the world returns, per (env, drone)."""
+
+    reward: np.ndarray
+    """(E, N) Eq. (3)"""
+    outcome: np.ndarray
+    """(E, N) :class:`Outcome` codes; FLYING for drones that go on (or were already gone)"""
+    terminated: np.ndarray
+    """(E, N) the drone's episode ended at the goal or in a failure"""
+    truncated: np.ndarray
+    """(E, N) the drone's episode ran into the time limit"""
+
+
+class SwarmWorld:
+    """E forests × N drones with the point-mass dynamics, collisions and reward of Sec. II."""
+
+    def __init__(self, config: WorldConfig, forests: Forests, n_envs: int, seed: int | None = None,
+                 respawn: bool = True, weights: R.RewardWeights = R.RewardWeights()):
+        """
+        :param config: the world's parameters
+        :param forests: configurations to draw from at every reset
+        :param n_envs: number of swarms E
+        :param seed: seed of the reset randomness (forest choice, jitters)
+        :param respawn: respawn ended drones (training) or remove them (evaluation)
+        :param weights: reward coefficients
+        """
+        if n_envs < 1:
+            raise ValueError(f"n_envs must be in [1, inf), got {n_envs}")
+        if abs(forests.length - config.length) > 1e-9:
+            raise ValueError(f"forests were drawn for length {forests.length:g} m, "
+                             f"the world has length {config.length:g} m")
+        self.config, self.forests, self.weights, self.respawn = config, forests, weights, respawn
+        self.n_envs, self.n_drones = n_envs, config.n_drones
+        self.rng = np.random.default_rng(seed)
+        self._closest: tuple[np.ndarray, np.ndarray] | None = None
+        e, n, m = n_envs, config.n_drones, forests.radii.shape[1]
+        self.position = np.zeros((e, n, 3))
+        self.velocity = np.zeros((e, n, 3))
+        self.acceleration = np.zeros((e, n, 3))
+        self.yaw = np.zeros((e, n))
+        self.alive = np.ones((e, n), dtype=bool)
+        self.steps = np.zeros(e, dtype=np.int64)
+        self.forest_index = np.zeros(e, dtype=np.int64)
+        self.centers = np.zeros((e, m, 2))
+        self.radii = np.zeros((e, m))
+        self.reference = np.array([config.speed, 0.0, 0.0])
+        # Start line across y, centred on y = 0 (Sec. II-B domain randomisation adds jitter).
+        self.slots = (np.arange(n) - (n - 1) / 2) * config.spacing
+        self.others = np.array([[k for k in range(n) if k != i] for i in range(n)], dtype=np.int64)
+        self.reset()
+
+    def seed(self, seed: int | None) -> None:
+        """Restart the reset randomness from ``seed``."""
+        self.rng = np.random.default_rng(seed)
+
+    def reset(self, envs: np.ndarray | None = None) -> None:
+        """Draw a new forest and a new start for every swarm in ``envs`` (a bool mask, or all).
+
+        :param envs: (E,) bool mask of swarms to reset
+        """
+        envs = np.ones(self.n_envs, dtype=bool) if envs is None else envs
+        idx = np.flatnonzero(envs)
+        if len(idx) == 0:
+            return
+        jitter = self.config.jitter
+        self.forest_index[idx] = self.rng.integers(len(self.forests), size=len(idx))
+        self.centers[idx] = (self.forests.centers[self.forest_index[idx]]
+                             + self.rng.uniform(-jitter, jitter, self.centers[idx].shape))
+        self.radii[idx] = self.forests.radii[self.forest_index[idx]]
+        self.steps[idx] = 0
+        drones = np.zeros((self.n_envs, self.n_drones), dtype=bool)
+        drones[idx] = True
+        self.spawn(drones)
+
+    def spawn(self, drones: np.ndarray) -> None:
+        """Put the drones in the (E, N) bool mask back at their start slots, at rest.
+
+        :param drones: (E, N) mask
+        """
+        count = int(drones.sum())
+        if count == 0:
+            return
+        c = self.config
+        slot_y = np.broadcast_to(self.slots, drones.shape)[drones]
+        offset = self.rng.uniform(-c.start_jitter, c.start_jitter, (count, 2))
+        self.position[drones] = np.column_stack(
+            [c.start_x + offset[:, 0], slot_y + offset[:, 1], np.full(count, c.start_z)])
+        self.velocity[drones] = 0.0
+        self.acceleration[drones] = 0.0
+        self.yaw[drones] = 0.0
+        self.alive[drones] = True
+        self._closest = None
+
+    def step(self, action: np.ndarray) -> StepResult:
+        """Advance every swarm by one time step.
+
+        :param action: (E, N, 3) policy outputs in [-1, 1] (clipped), ignored for removed drones
+        :return: rewards, outcomes and episode ends per drone
+        """
+        c, w = self.config, self.weights
+        flying = self.alive.copy()
+        acc = scale_action(action, c.max_acceleration) * flying[..., None]
+        start = self.position
+        position, velocity, yaw = integrate(start, self.velocity, self.yaw, acc, c.dt)
+        keep = ~flying[..., None]
+        position = np.where(keep, start, position)
+        velocity = np.where(keep, self.velocity, velocity)
+        yaw = np.where(flying, yaw, self.yaw)
+
+        hit_cylinder, relative, radius, surface = query_cylinders(
+            start, position, self.centers, self.radii, c.drone_radius, c.n_obstacles_observed,
+            c.sensing_range)
+        distance, hit_drone = query_drones(start, position, flying, c.drone_radius)
+        half_width = c.width / 2
+        out = ((position[..., 0] < 0) | (position[..., 0] > c.length)
+               | (np.abs(position[..., 1]) > half_width)
+               | (position[..., 2] < 0) | (position[..., 2] > c.height))
+        collided = hit_cylinder | hit_drone
+        reached = position[..., 0] >= c.length - c.goal_margin
+
+        present = flying[:, self.others]  # (E, N, N-1): which other drones still fly
+        shaped = (R.velocity_reward(w, velocity, self.reference)
+                  + R.obstacle_reward(w, surface)
+                  + R.swarm_reward(w, distance, present)
+                  + R.acceleration_reward(w, acc, self.acceleration)
+                  + R.survival_reward(w, position[..., 2]))
+        reward = R.total_reward(w, out_of_map=out, collided=collided, reached=reached,
+                                shaped=shaped)
+        terminated = flying & (out | collided | reached)
+        self.steps += 1
+        timed_out = (self.steps >= c.max_steps)[:, None] & flying & ~terminated
+        # Same order of precedence as Eq. (3).
+        o = Outcome
+        outcome = np.where(out, o.OUT_OF_MAP.value, np.where(
+            hit_cylinder, o.CYLINDER.value, np.where(hit_drone, o.DRONE.value, np.where(
+                reached, o.GOAL.value, np.where(timed_out, o.TIME_OUT.value, o.FLYING.value)))))
+        outcome = flying * outcome
+        reward = flying * reward
+
+        self.position, self.velocity, self.yaw = position, velocity, yaw
+        self.acceleration = acc
+        self.alive = flying & ~terminated & ~timed_out
+        self._closest = (relative, radius)  # o_obs at the new positions, until a drone moves
+        return StepResult(reward, outcome, terminated, timed_out)
+
+    # ----- observations (Sec. II-B, II-C); ``envs`` selects swarms (an index array or slice) -----
+
+    def quad_observation(self, envs=slice(None)) -> np.ndarray:
+        """o_quad = [v_ref, v, psi, a]: (E, N, 10)."""
+        velocity = self.velocity[envs]
+        reference = np.broadcast_to(self.reference, velocity.shape)
+        return np.concatenate([reference, velocity, self.yaw[envs][..., None],
+                               self.acceleration[envs]], axis=-1)
+
+    def swarm_observation(self, envs=slice(None)) -> np.ndarray:
+        """o_swarm: the other drones' positions relative to this one, world frame: (E, N, 12)."""
+        position = self.position[envs]
+        rel = position[:, self.others] - position[:, :, None]
+        return rel.reshape(len(position), self.n_drones, -1)
+
+    def obstacle_observation(self, envs=slice(None)) -> np.ndarray:
+        """o_obs: (x, y, r) of the six closest cylinders relative to the drone: (E, N, 18)."""
+        c = self.config
+        if self._closest is None:
+            _, relative, radius, _ = query_cylinders(
+                self.position, self.position, self.centers, self.radii, c.drone_radius,
+                c.n_obstacles_observed, c.sensing_range)
+            self._closest = (relative, radius)
+        relative, radius = self._closest
+        obs = np.concatenate([relative[envs], radius[envs][..., None]], axis=-1)
+        return obs.reshape(len(obs), self.n_drones, -1)
+
+    def depth_observation(self, envs=slice(None)) -> np.ndarray:
+        """o_depth: the min-pooled depth image, flattened: (E, N, 192)."""
+        c = self.config
+        # A drone that just left the map is rendered from the nearest point inside it.
+        position = np.clip(self.position[envs], [-np.inf, -np.inf, 0.0],
+                           [np.inf, np.inf, c.cylinder_height])
+        feats = depth_features_batched(position, self.yaw[envs], self.centers[envs],
+                                       self.radii[envs], c.camera, c.cylinder_height)
+        return feats.reshape(len(position), self.n_drones, -1)
+
+    def teacher_observation(self, envs=slice(None)) -> np.ndarray:
+        """[o_quad, o_obs, o_swarm]: (E, N, 40) float32."""
+        return np.concatenate([self.quad_observation(envs), self.obstacle_observation(envs),
+                               self.swarm_observation(envs)], axis=-1).astype(np.float32)
+
+    def student_observation(self, envs=slice(None)) -> np.ndarray:
+        """[o_quad, o_swarm, o_depth]: (E, N, 214) float32."""
+        return np.concatenate([self.quad_observation(envs), self.swarm_observation(envs),
+                               self.depth_observation(envs)], axis=-1).astype(np.float32)
+
+    def observation(self, kind: str, envs=slice(None)) -> np.ndarray:
+        """Teacher or student observation by name, for the swarms ``envs``."""
+        return self.teacher_observation(envs) if kind == "teacher" else self.student_observation(envs)
