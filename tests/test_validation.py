@@ -1,0 +1,44 @@
+"""Bad input is refused before any compute, with the parameter and its range in the message."""
+
+import numpy as np
+import pytest
+
+import replicate
+from replicate import SwarmWorld, WorldConfig, generate_forests, Stream
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"speed": -3.0}, r"speed must be in \(0"),
+    ({"speed": float("nan")}, "speed"),
+    ({"radius_range": (1.0, 0.4)}, r"radius_range\[1\] must be in \[1"),
+    ({"density": 0.0}, r"density must be in \(0"),
+    ({"length": -1.0}, "length"),
+    ({"start_z": 12.0}, "start_z"),
+])
+def test_bad_world_parameters(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        WorldConfig(**kwargs)
+
+
+def test_image_size_not_divisible_by_pool():
+    with pytest.raises(ValueError, match="camera.pool"):
+        replicate.CameraConfig(width=165)
+
+
+def test_unknown_observation_kind():
+    with pytest.raises(ValueError, match="observation must be one of"):
+        replicate.parallel_env(observation="lidar")
+
+
+def test_nan_action(config):
+    world = SwarmWorld(config, generate_forests(config, 1, 0, Stream.TRAIN), 1)
+    action = np.zeros((1, 5, 3))
+    action[0, 2, 1] = np.nan
+    with pytest.raises(ValueError, match="action"):
+        world.step(action)
+
+
+def test_forests_for_another_map(config):
+    forests = generate_forests(WorldConfig(length=45.0), 1, 0, Stream.EVALUATION)
+    with pytest.raises(ValueError, match="length"):
+        SwarmWorld(config, forests, 1)
