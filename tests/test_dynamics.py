@@ -25,5 +25,5 @@ def test_actions_scaled_and_clipped_per_axis(action, expected):
 
 
 def test_nan_action_rejected():
-    with pytest.raises(ValueError, match="action"):
+    with pytest.raises(ValueError, match="action must be finite"):
         scale_action(np.array([np.nan, 0.0, 0.0]), 15.0)

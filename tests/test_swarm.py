@@ -18,7 +18,7 @@ def world_with(cylinders, radii, config=None, n_envs=1, respawn=False):
 def place(world, positions, velocities=None):
     world.position[0] = np.asarray(positions, float)
     world.velocity[0] = 0.0 if velocities is None else np.asarray(velocities, float)
-    world._closest = None
+    world.update_closest()
 
 
 FAR = [[70.0, 9.0]] * 6  # six cylinders far from everything
@@ -185,3 +185,29 @@ def test_random_actions_never_nan_and_drones_stay_in_box(seed, respawn):
         if respawn:
             ended = result.terminated | result.truncated
             world.spawn(ended)
+
+
+def test_cylinder_queries_match_brute_force(rng):
+    from replicate.world.proximity import query_cylinders, sort_by_x
+    centers = np.column_stack([rng.uniform(5, 80, (8, 60)).ravel(),
+                               rng.uniform(-10, 10, (8, 60)).ravel()]).reshape(8, 60, 2)
+    radii = rng.uniform(0.4, 1.0, (8, 60))
+    centers, radii = sort_by_x(centers, radii)
+    start = np.column_stack([rng.uniform(0, 80, 40), rng.uniform(-10, 10, 40),
+                             np.full(40, 5.0)]).reshape(8, 5, 3)
+    end = start + rng.uniform(-0.3, 0.3, start.shape)
+    hit, relative, radius, surface = query_cylinders(start, end, centers, radii, 0.25, 6, 10.0)
+    for e in range(8):
+        for i in range(5):
+            rel = centers[e] - end[e, i, :2]
+            dist = np.linalg.norm(rel, axis=1)
+            order = np.argsort(dist)[:6]
+            np.testing.assert_allclose(radius[e, i], radii[e, order])
+            np.testing.assert_allclose(surface[e, i], dist[order] - radii[e, order])
+            expected = np.where(dist[order, None] > 10, 10.0, rel[order])
+            np.testing.assert_allclose(relative[e, i], expected)
+            # Swept test, densely sampled along the segment.
+            s = np.linspace(0, 1, 2001)[:, None]
+            path = start[e, i, :2] + s * (end[e, i, :2] - start[e, i, :2])
+            gaps = np.linalg.norm(path[:, None] - centers[e][None], axis=2) - radii[e] - 0.25
+            assert hit[e, i] == (gaps.min() < 0)

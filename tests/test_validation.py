@@ -34,7 +34,7 @@ def test_nan_action(config):
     world = SwarmWorld(config, generate_forests(config, 1, 0, Stream.TRAIN), 1)
     action = np.zeros((1, 5, 3))
     action[0, 2, 1] = np.nan
-    with pytest.raises(ValueError, match="action"):
+    with pytest.raises(ValueError, match="action must be finite"):
         world.step(action)
 
 

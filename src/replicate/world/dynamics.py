@@ -15,9 +15,9 @@ def scale_action(action: np.ndarray, max_acceleration: float) -> np.ndarray:
     :param max_acceleration: per-axis limit, m/s^2 (15 in the paper)
     :return: (..., 3) acceleration, m/s^2
     """
-    if np.isnan(action).any():
-        raise ValueError("action must be finite numbers in [-1, 1] (clipped outside), got NaN")
-    return np.clip(action, -1.0, 1.0) * max_acceleration
+    if not np.isfinite(np.sum(action)):  # one sum is cheaper than a mask over every entry
+        raise ValueError("action must be finite, in [-1, 1] (clipped outside); got NaN or inf")
+    return np.minimum(np.maximum(action, -1.0), 1.0) * max_acceleration
 
 
 def integrate(position: np.ndarray, velocity: np.ndarray, yaw: np.ndarray,

@@ -8,6 +8,18 @@ import numba
 import numpy as np
 
 
+def sort_by_x(centers: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Order each forest's cylinders by x, as :func:`query_cylinders` needs.
+
+    :param centers: (..., M, 2) cylinder axes
+    :param radii: (..., M) radii
+    :return: both, reordered
+    """
+    order = np.argsort(centers[..., 0], axis=-1, kind="stable")
+    return (np.take_along_axis(centers, order[..., None], axis=-2),
+            np.take_along_axis(radii, order, axis=-1))
+
+
 def query_cylinders(start: np.ndarray, end: np.ndarray, centers: np.ndarray, radii: np.ndarray,
                     drone_radius: float, k: int, sensing_range: float):
     """Collisions along each drone's step and the ``k`` cylinders closest to where it ends.
@@ -17,8 +29,8 @@ def query_cylinders(start: np.ndarray, end: np.ndarray, centers: np.ndarray, rad
 
     :param start: (E, N, 3) positions before the step
     :param end: (E, N, 3) positions after the step
-    :param centers: (E, M, 2) cylinder axes
-    :param radii: (E, M) cylinder radii
+    :param centers: (E, M, 2) cylinder axes, sorted by x within each env (see :func:`sort_by_x`)
+    :param radii: (E, M) cylinder radii, in the same order
     :param drone_radius: drone collision radius, m
     :param k: how many closest cylinders to report
     :param sensing_range: cylinders whose axis is farther are reported at [range, range]
@@ -41,10 +53,12 @@ def query_cylinders(start: np.ndarray, end: np.ndarray, centers: np.ndarray, rad
 def _cylinder_kernel(start, end, centers, radii, drone_radius, sensing_range, hit, relative,
                      radius, surface):
     n_env, n_drone, k = relative.shape[:3]
+    m = radii.shape[1]
     max_reach = (radii.max() if radii.size else 0.0) + drone_radius
     for e in numba.prange(n_env):
         best = np.empty(k)
         best_j = np.empty(k, dtype=np.int64)
+        xs = centers[e, :, 0]
         for i in range(n_drone):
             x0, y0 = start[e, i, 0], start[e, i, 1]
             x1, y1 = end[e, i, 0], end[e, i, 1]
@@ -54,7 +68,21 @@ def _cylinder_kernel(start, end, centers, radii, drone_radius, sensing_range, hi
             near2 = (max_reach + math.sqrt(seg2)) ** 2  # beyond this no hit is possible
             best[:] = np.inf
             best_j[:] = -1
-            for j in range(radii.shape[1]):
+            # Walk outwards in x from the drone (centers are sorted by x) until no cylinder
+            # left or right can be among the k closest or touch the swept segment.
+            right = np.searchsorted(xs, x1)
+            left = right - 1
+            while left >= 0 or right < m:
+                gap_left = x1 - xs[left] if left >= 0 else np.inf
+                gap_right = xs[right] - x1 if right < m else np.inf
+                if gap_left <= gap_right:
+                    j, gap = left, gap_left
+                    left -= 1
+                else:
+                    j, gap = right, gap_right
+                    right += 1
+                if gap * gap >= max(best[k - 1], near2):
+                    break
                 cx, cy = centers[e, j, 0], centers[e, j, 1]
                 d2 = (cx - x1) * (cx - x1) + (cy - y1) * (cy - y1)
                 if d2 < near2:
@@ -65,30 +93,30 @@ def _cylinder_kernel(start, end, centers, radii, drone_radius, sensing_range, hi
                     if qx * qx + qy * qy < reach * reach:
                         hit[e, i] = True
                 if d2 < best[k - 1]:  # insertion into the sorted k best
-                    m = k - 1
-                    while m > 0 and best[m - 1] > d2:
-                        best[m] = best[m - 1]
-                        best_j[m] = best_j[m - 1]
-                        m -= 1
-                    best[m] = d2
-                    best_j[m] = j
-            for m in range(k):
-                j = best_j[m]
+                    slot = k - 1
+                    while slot > 0 and best[slot - 1] > d2:
+                        best[slot] = best[slot - 1]
+                        best_j[slot] = best_j[slot - 1]
+                        slot -= 1
+                    best[slot] = d2
+                    best_j[slot] = j
+            for slot in range(k):
+                j = best_j[slot]
                 if j < 0:
-                    relative[e, i, m, 0] = sensing_range
-                    relative[e, i, m, 1] = sensing_range
-                    radius[e, i, m] = 0.0
-                    surface[e, i, m] = np.inf
+                    relative[e, i, slot, 0] = sensing_range
+                    relative[e, i, slot, 1] = sensing_range
+                    radius[e, i, slot] = 0.0
+                    surface[e, i, slot] = np.inf
                     continue
-                dist = math.sqrt(best[m])
-                radius[e, i, m] = radii[e, j]
-                surface[e, i, m] = dist - radii[e, j]
+                dist = math.sqrt(best[slot])
+                radius[e, i, slot] = radii[e, j]
+                surface[e, i, slot] = dist - radii[e, j]
                 if dist > sensing_range:
-                    relative[e, i, m, 0] = sensing_range
-                    relative[e, i, m, 1] = sensing_range
+                    relative[e, i, slot, 0] = sensing_range
+                    relative[e, i, slot, 1] = sensing_range
                 else:
-                    relative[e, i, m, 0] = centers[e, j, 0] - x1
-                    relative[e, i, m, 1] = centers[e, j, 1] - y1
+                    relative[e, i, slot, 0] = centers[e, j, 0] - x1
+                    relative[e, i, slot, 1] = centers[e, j, 1] - y1
 
 
 def query_drones(start: np.ndarray, end: np.ndarray, flying: np.ndarray, drone_radius: float):

@@ -21,7 +21,7 @@ from replicate.world.camera import depth_features_batched
 from replicate.world.config import WorldConfig
 from replicate.world.dynamics import integrate, scale_action
 from replicate.world.forest import Forests
-from replicate.world.proximity import query_cylinders, query_drones
+from replicate.world.proximity import query_cylinders, query_drones, sort_by_x
 from replicate.world import reward as R
 
 TEACHER_OBS_DIM = 40
@@ -80,8 +80,9 @@ class SwarmWorld:
         self.config, self.forests, self.weights, self.respawn = config, forests, weights, respawn
         self.n_envs, self.n_drones = n_envs, config.n_drones
         self.rng = np.random.default_rng(seed)
-        self._closest: tuple[np.ndarray, np.ndarray] | None = None
         e, n, m = n_envs, config.n_drones, forests.radii.shape[1]
+        k = config.n_obstacles_observed
+        self._closest = (np.zeros((e, n, k, 2)), np.zeros((e, n, k)))  # o_obs cache
         self.position = np.zeros((e, n, 3))
         self.velocity = np.zeros((e, n, 3))
         self.acceleration = np.zeros((e, n, 3))
@@ -112,9 +113,10 @@ class SwarmWorld:
             return
         jitter = self.config.jitter
         self.forest_index[idx] = self.rng.integers(len(self.forests), size=len(idx))
-        self.centers[idx] = (self.forests.centers[self.forest_index[idx]]
-                             + self.rng.uniform(-jitter, jitter, self.centers[idx].shape))
-        self.radii[idx] = self.forests.radii[self.forest_index[idx]]
+        centers = (self.forests.centers[self.forest_index[idx]]
+                   + self.rng.uniform(-jitter, jitter, self.centers[idx].shape))
+        self.centers[idx], self.radii[idx] = sort_by_x(centers,
+                                                       self.forests.radii[self.forest_index[idx]])
         self.steps[idx] = 0
         drones = np.zeros((self.n_envs, self.n_drones), dtype=bool)
         drones[idx] = True
@@ -137,7 +139,17 @@ class SwarmWorld:
         self.acceleration[drones] = 0.0
         self.yaw[drones] = 0.0
         self.alive[drones] = True
-        self._closest = None
+        self.update_closest(np.flatnonzero(drones.any(axis=1)))
+
+    def update_closest(self, envs=slice(None)) -> None:
+        """Recompute the closest cylinders (o_obs) of the swarms ``envs`` after drones moved."""
+        c = self.config
+        position = self.position[envs]
+        _, relative, radius, _ = query_cylinders(
+            position, position, self.centers[envs], self.radii[envs], c.drone_radius,
+            c.n_obstacles_observed, c.sensing_range)
+        self._closest[0][envs] = relative
+        self._closest[1][envs] = radius
 
     def step(self, action: np.ndarray) -> StepResult:
         """Advance every swarm by one time step.
@@ -188,7 +200,7 @@ class SwarmWorld:
         self.position, self.velocity, self.yaw = position, velocity, yaw
         self.acceleration = acc
         self.alive = flying & ~terminated & ~timed_out
-        self._closest = (relative, radius)  # o_obs at the new positions, until a drone moves
+        self._closest = (relative, radius)  # o_obs at the new positions, until a respawn
         return StepResult(reward, outcome, terminated, timed_out)
 
     # ----- observations (Sec. II-B, II-C); ``envs`` selects swarms (an index array or slice) -----
@@ -196,9 +208,12 @@ class SwarmWorld:
     def quad_observation(self, envs=slice(None)) -> np.ndarray:
         """o_quad = [v_ref, v, psi, a]: (E, N, 10)."""
         velocity = self.velocity[envs]
-        reference = np.broadcast_to(self.reference, velocity.shape)
-        return np.concatenate([reference, velocity, self.yaw[envs][..., None],
-                               self.acceleration[envs]], axis=-1)
+        out = np.empty(velocity.shape[:2] + (10,))
+        out[..., 0:3] = self.reference
+        out[..., 3:6] = velocity
+        out[..., 6] = self.yaw[envs]
+        out[..., 7:10] = self.acceleration[envs]
+        return out
 
     def swarm_observation(self, envs=slice(None)) -> np.ndarray:
         """o_swarm: the other drones' positions relative to this one, world frame: (E, N, 12)."""
@@ -208,15 +223,12 @@ class SwarmWorld:
 
     def obstacle_observation(self, envs=slice(None)) -> np.ndarray:
         """o_obs: (x, y, r) of the six closest cylinders relative to the drone: (E, N, 18)."""
-        c = self.config
-        if self._closest is None:
-            _, relative, radius, _ = query_cylinders(
-                self.position, self.position, self.centers, self.radii, c.drone_radius,
-                c.n_obstacles_observed, c.sensing_range)
-            self._closest = (relative, radius)
         relative, radius = self._closest
-        obs = np.concatenate([relative[envs], radius[envs][..., None]], axis=-1)
-        return obs.reshape(len(obs), self.n_drones, -1)
+        relative, radius = relative[envs], radius[envs]
+        out = np.empty(radius.shape + (3,))
+        out[..., :2] = relative
+        out[..., 2] = radius
+        return out.reshape(len(out), self.n_drones, -1)
 
     def depth_observation(self, envs=slice(None)) -> np.ndarray:
         """o_depth: the min-pooled depth image, flattened: (E, N, 192)."""
@@ -230,13 +242,21 @@ class SwarmWorld:
 
     def teacher_observation(self, envs=slice(None)) -> np.ndarray:
         """[o_quad, o_obs, o_swarm]: (E, N, 40) float32."""
-        return np.concatenate([self.quad_observation(envs), self.obstacle_observation(envs),
-                               self.swarm_observation(envs)], axis=-1).astype(np.float32)
+        return self._stack([self.quad_observation(envs), self.obstacle_observation(envs),
+                            self.swarm_observation(envs)])
 
     def student_observation(self, envs=slice(None)) -> np.ndarray:
         """[o_quad, o_swarm, o_depth]: (E, N, 214) float32."""
-        return np.concatenate([self.quad_observation(envs), self.swarm_observation(envs),
-                               self.depth_observation(envs)], axis=-1).astype(np.float32)
+        return self._stack([self.quad_observation(envs), self.swarm_observation(envs),
+                            self.depth_observation(envs)])
+
+    @staticmethod
+    def _stack(parts: list[np.ndarray]) -> np.ndarray:
+        sizes = np.cumsum([0] + [p.shape[-1] for p in parts])
+        out = np.empty(parts[0].shape[:-1] + (sizes[-1],), dtype=np.float32)
+        for part, lo, hi in zip(parts, sizes[:-1], sizes[1:]):
+            out[..., lo:hi] = part
+        return out
 
     def observation(self, kind: str, envs=slice(None)) -> np.ndarray:
         """Teacher or student observation by name, for the swarms ``envs``."""
