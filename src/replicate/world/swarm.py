@@ -102,17 +102,20 @@ class SwarmWorld:
         """Restart the reset randomness from ``seed``."""
         self.rng = np.random.default_rng(seed)
 
-    def reset(self, envs: np.ndarray | None = None) -> None:
+    def reset(self, envs: np.ndarray | None = None, forest_index: np.ndarray | None = None) -> None:
         """Draw a new forest and a new start for every swarm in ``envs`` (a bool mask, or all).
 
         :param envs: (E,) bool mask of swarms to reset
+        :param forest_index: which configuration each reset swarm gets; random if None
         """
         envs = np.ones(self.n_envs, dtype=bool) if envs is None else envs
         idx = np.flatnonzero(envs)
         if len(idx) == 0:
             return
         jitter = self.config.jitter
-        self.forest_index[idx] = self.rng.integers(len(self.forests), size=len(idx))
+        if forest_index is None:
+            forest_index = self.rng.integers(len(self.forests), size=len(idx))
+        self.forest_index[idx] = forest_index
         centers = (self.forests.centers[self.forest_index[idx]]
                    + self.rng.uniform(-jitter, jitter, self.centers[idx].shape))
         self.centers[idx], self.radii[idx] = sort_by_x(centers,

@@ -1,0 +1,219 @@
+"""The pipeline's parameters (``params.yaml``), grouped by stage and validated before any compute.
+
+Every field carries its allowed range; a missing, unknown, mistyped or out-of-range key stops
+the stage with the key's dotted name and the range.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+def spec(default: Any, low: float = -math.inf, high: float = math.inf, *, open_low: bool = False):
+    """A dataclass field with an allowed range, checked by :class:`Section`."""
+    if isinstance(default, list):
+        return field(default_factory=lambda: list(default),
+                     metadata={"range": (low, high, open_low)})
+    return field(default=default, metadata={"range": (low, high, open_low)})
+
+
+class Section:
+    """Base of a params.yaml section: builds itself from a dict and checks every field."""
+
+    _name = ""
+
+    @classmethod
+    def from_dict(cls, data: dict | None, name: str):
+        data = dict(data or {})
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ValueError(f"{name}: unknown key(s) {unknown}; allowed: {sorted(known)}")
+        obj = cls(**data)
+        obj._check(name)
+        return obj
+
+    def _check(self, name: str) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            key = f"{name}.{f.name}" if name else f.name
+            low, high, open_low = f.metadata.get("range", (-math.inf, math.inf, False))
+            values = value if isinstance(value, list) else [value]
+            if isinstance(value, list) and not value:
+                raise ValueError(f"{key} must be a non-empty list")
+            for v in values:
+                if isinstance(v, bool) or not isinstance(v, (int, float)):
+                    raise ValueError(f"{key} must be a number in {_interval(low, high, open_low)}, "
+                                     f"got {v!r}")
+                if f.type in ("int", "list[int]") and not float(v).is_integer():
+                    raise ValueError(f"{key} must be a whole number, got {v!r}")
+                bad_low = v <= low if open_low else v < low
+                if math.isnan(v) or bad_low or v > high:
+                    raise ValueError(f"{key} must be in {_interval(low, high, open_low)}, got {v!r}")
+
+
+def _interval(low: float, high: float, open_low: bool) -> str:
+    return f"{'(' if open_low else '['}{low:g}, {high:g}]"
+
+
+@dataclass
+class ForestParams(Section):
+    """Stage ``forests``."""
+
+    n_train: int = spec(100, 1)
+    """training configurations (Sec. II-B: 100)"""
+    n_validation: int = spec(20, 1)
+    """validation forests, for DAgger's 'best on validation'"""
+    n_evaluation: int = spec(100, 1)
+    """evaluation forests (Sec. III: 100 experiments)"""
+    train_length: float = spec(80.0, 10, open_low=True)
+    """training map length, m"""
+    eval_length: float = spec(45.0, 10, open_low=True)
+    """validation and evaluation map length, m"""
+    density: float = spec(0.04, 0, open_low=True)
+    """cylinders per m^2 (pinned; the paper is silent)"""
+
+
+@dataclass
+class TeacherParams(Section):
+    """Stage ``teacher@speed``: PPO on privileged observations (Table I)."""
+
+    total_timesteps: int = spec(20_000_000, 1)
+    """drone interactions to train for"""
+    n_envs: int = spec(50, 1)
+    """parallel forests, 5 drones each"""
+    n_steps: int = spec(500, 1)
+    """rollout length per drone (Table I)"""
+    batch_size: int = spec(50_000, 1)
+    """PPO minibatch (Table I)"""
+    n_epochs: int = spec(5, 1)
+    """PPO epochs per rollout (not in Table I)"""
+    learning_rate: float = spec(3e-4, 0, open_low=True)
+    """Adam step size (Table I)"""
+    gamma: float = spec(0.99, 0, 1)
+    """discount (Table I)"""
+    gae_lambda: float = spec(0.95, 0, 1)
+    """GAE lambda (Table I)"""
+    clip_range: float = spec(0.2, 0, open_low=True)
+    """PPO clip (Table I)"""
+    ent_coef: float = spec(0.0, 0)
+    """entropy bonus (Table I)"""
+    vf_coef: float = spec(0.5, 0)
+    """value loss weight (Table I)"""
+    net_arch: list[int] = spec([512, 512], 1)
+    """policy and value MLPs (Table I)"""
+    checkpoint_every: int = spec(5, 1)
+    """rollouts between checkpoints"""
+
+
+@dataclass
+class PretrainParams(Section):
+    """Stage ``student_pretrain@speed``: PPO on student observations until forward flight."""
+
+    max_timesteps: int = spec(1_000_000, 1)
+    """interaction budget (Sec. III: about 1 M)"""
+    n_envs: int = spec(50, 1)
+    """parallel forests"""
+    n_steps: int = spec(100, 1)
+    """rollout length per drone"""
+    batch_size: int = spec(5_000, 1)
+    """PPO minibatch"""
+    n_epochs: int = spec(5, 1)
+    """PPO epochs per rollout"""
+    learning_rate: float = spec(3e-4, 0, open_low=True)
+    """Adam step size"""
+    net_arch: list[int] = spec([2048, 2048], 1)
+    """student policy MLP (Sec. II-C)"""
+    value_arch: list[int] = spec([512, 512], 1)
+    """value MLP, used only during pre-training"""
+    forward_fraction: float = spec(0.8, 0, 1, open_low=True)
+    """stop once the mean v_x over a rollout reaches this fraction of v_ref"""
+    checkpoint_every: int = spec(5, 1)
+    """rollouts between checkpoints"""
+
+
+@dataclass
+class DaggerParams(Section):
+    """Stage ``dagger@speed``: Alg. 1."""
+
+    iterations: int = spec(300, 1)
+    """N in Alg. 1: 300 x 5 drones x 250 steps = 375,000 interactions"""
+    n_envs: int = spec(1, 1)
+    """swarms rolled out per iteration"""
+    horizon: int = spec(250, 1)
+    """T, steps per trajectory"""
+    gradient_steps: int = spec(50, 1)
+    """minibatch updates per iteration (bounded, whatever the dataset size)"""
+    batch_size: int = spec(512, 1)
+    """minibatch size"""
+    learning_rate: float = spec(1e-4, 0, open_low=True)
+    """Adam step size"""
+    validate_every: int = spec(10, 1)
+    """iterations between validations"""
+    validation_episodes: int = spec(10, 1)
+    """validation forests flown at each validation"""
+
+
+@dataclass
+class EvaluateParams(Section):
+    """Stage ``evaluate@speed``."""
+
+    episodes: int = spec(100, 1)
+    """experiments, 5 drones each (Sec. III)"""
+    trajectories: int = spec(5, 0)
+    """episodes whose trajectories are kept for the figures"""
+
+
+@dataclass
+class Params:
+    """All of params.yaml."""
+
+    seed: int = 0
+    """seed of forests, training and evaluation"""
+    beta: float = 0.99
+    """DAgger mixing coefficient (Alg. 1 line 6)"""
+    speeds: list[float] = field(default_factory=lambda: [3.0, 5.0, 7.0])
+    """target speeds, m/s"""
+    threads: int = 2
+    """torch threads"""
+    forests: ForestParams = field(default_factory=ForestParams)
+    teacher: TeacherParams = field(default_factory=TeacherParams)
+    student_pretrain: PretrainParams = field(default_factory=PretrainParams)
+    dagger: DaggerParams = field(default_factory=DaggerParams)
+    evaluate: EvaluateParams = field(default_factory=EvaluateParams)
+
+
+SECTIONS = {"forests": ForestParams, "teacher": TeacherParams, "student_pretrain": PretrainParams,
+            "dagger": DaggerParams, "evaluate": EvaluateParams}
+
+
+@dataclass
+class _TopLevel(Section):
+    seed: int = spec(0, 0)
+    beta: float = spec(0.99, 0, 1)
+    speeds: list[float] = spec([3.0, 5.0, 7.0], 0, open_low=True)
+    threads: int = spec(2, 1, 256)
+
+
+def load_params(path: str | Path = "params.yaml") -> Params:
+    """Read and validate ``params.yaml``.
+
+    :param path: the parameter file
+    :return: the parameters
+    :raises ValueError: naming the key and its allowed range
+    """
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"{path} not found: run from the repository root")
+    data = yaml.safe_load(path.read_text()) or {}
+    top = {k: v for k, v in data.items() if k not in SECTIONS}
+    top_level = _TopLevel.from_dict(top, "")
+    sections = {name: cls.from_dict(data.get(name), name) for name, cls in SECTIONS.items()}
+    return Params(seed=int(top_level.seed), beta=float(top_level.beta),
+                  speeds=[float(s) for s in top_level.speeds], threads=int(top_level.threads),
+                  **sections)

@@ -1,0 +1,1 @@
+"""Evaluation in unseen forests, Table II."""

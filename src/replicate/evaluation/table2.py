@@ -1,0 +1,77 @@
+"""Table II: our evaluation beside the paper's numbers."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+from replicate.paths import eval_file
+
+PAPER = {  # Table II: (mean v_x, std v_x, success rate %, max v_x)
+    (3.0, "student"): (2.77, 0.49, 86.6, 6.14), (3.0, "teacher"): (2.80, 0.54, 98.4, 8.81),
+    (5.0, "student"): (4.47, 1.23, 79.6, 14.53), (5.0, "teacher"): (4.67, 1.05, 96.0, 9.49),
+    (7.0, "student"): (5.17, 1.68, 78.4, 13.40), (7.0, "teacher"): (5.49, 1.54, 94.6, 13.38),
+}
+NAMES = {"student": "Vision-based (student)", "teacher": "State-based (teacher)"}
+
+
+def table_rows(speeds: list[float], root: Path = Path(".")) -> list[dict]:
+    """One row per (speed, policy), ours and the paper's.
+
+    :param speeds: target speeds
+    :param root: repository root holding reports/eval
+    :return: rows in the paper's order
+    """
+    rows = []
+    for speed in speeds:
+        for kind in ("student", "teacher"):
+            m = json.loads((root / eval_file(kind, speed)).read_text())
+            paper = PAPER.get((speed, kind))
+            f = m["failures"]
+            rows.append({
+                "target_vx": speed, "policy": NAMES[kind],
+                "mean_vx": m["mean_vx"], "std_vx": m["std_vx"],
+                "paper_mean_vx": paper[0] if paper else None,
+                "paper_std_vx": paper[1] if paper else None,
+                "success_rate": 100 * m["success_rate"],
+                "success_ci95_low": 100 * m["success_ci95"][0],
+                "success_ci95_high": 100 * m["success_ci95"][1],
+                "paper_success_rate": paper[2] if paper else None,
+                "max_vx": m["max_vx"], "paper_max_vx": paper[3] if paper else None,
+                "n_drones": m["n_drones"], **{f"fail_{k}": v for k, v in f.items()},
+            })
+    return rows
+
+
+def _num(x, fmt: str) -> str:
+    return "–" if x is None else format(x, fmt)
+
+
+def to_markdown(rows: list[dict]) -> str:
+    """Table II in Markdown, ours beside the paper's."""
+    lines = [
+        "| Target v_x | Policy | Mean v_x [m/s] | Paper | SR [%] (95% CI) | Paper | Max v_x [m/s] "
+        "| Paper | Failures: cylinder / drone / out of map / time-out |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        paper_mean = (None if r["paper_mean_vx"] is None
+                      else f"{r['paper_mean_vx']:.2f} ± {r['paper_std_vx']:.2f}")
+        lines.append(
+            f"| {r['target_vx']:g} m/s | {r['policy']} | {r['mean_vx']:.2f} ± {r['std_vx']:.2f} "
+            f"| {paper_mean or '–'} | {r['success_rate']:.1f} "
+            f"({r['success_ci95_low']:.1f}–{r['success_ci95_high']:.1f}) "
+            f"| {_num(r['paper_success_rate'], '.1f')} | {r['max_vx']:.2f} "
+            f"| {_num(r['paper_max_vx'], '.2f')} | {r['fail_cylinder']} / {r['fail_drone']} / "
+            f"{r['fail_out_of_map']} / {r['fail_time_out']} of {r['n_drones']} |")
+    return "\n".join(lines) + "\n"
+
+
+def to_csv(rows: list[dict]) -> str:
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    return out.getvalue()

@@ -1,0 +1,1 @@
+"""Training: the teacher (PPO), the student (PPO pre-training, then DAgger, Alg. 1)."""
