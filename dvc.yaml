@@ -1,3 +1,5 @@
+# Every output is git-tracked (cache: false): a fresh clone holds the whole pipeline's state,
+# so `dvc status` is clean and `dvc repro` retrains nothing without a DVC remote.
 stages:
   forests:
     cmd: replicate forests
@@ -7,7 +9,12 @@ stages:
       - seed
       - forests
     outs:
-      - data/forests
+      - data/forests/train.npz:
+          cache: false
+      - data/forests/validation.npz:
+          cache: false
+      - data/forests/evaluation.npz:
+          cache: false
 
   teacher:
     matrix:
@@ -48,7 +55,8 @@ stages:
       - seed
       - student_pretrain
     outs:
-      - data/models/student_pretrain_${item.speed}ms
+      - data/models/student_pretrain_${item.speed}ms:
+          cache: false
     metrics:
       - reports/training/student_pretrain_${item.speed}ms.json:
           cache: false
@@ -137,7 +145,8 @@ stages:
     cmd: replicate figures
     deps:
       - notebooks
-      - data/forests
+      - src/replicate/plotting.py
+      - data/forests/train.npz
       - data/trajectories
       - reports/curves
       - reports/eval

@@ -182,6 +182,13 @@ def cmd_figures(args) -> None:
         subprocess.run([sys.executable, str(nb)], check=True, env=env)
 
 
+def cmd_smoke(args) -> None:
+    """Run the whole dvc.yaml on params-tiny.yaml in a copy of the repository."""
+    from replicate.smoke import main as smoke
+
+    smoke(args.keep)
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="replicate", description=__doc__)
     parser.add_argument("--params", default="params.yaml", help="parameter file")
@@ -210,9 +217,9 @@ def main(argv: list[str] | None = None) -> None:
 
     sub.add_parser("table2", help=cmd_table2.__doc__).set_defaults(fn=cmd_table2)
     sub.add_parser("figures", help=cmd_figures.__doc__).set_defaults(fn=cmd_figures)
-    p = sub.add_parser("smoke", help="run the whole dvc.yaml on the tiny configuration")
+    p = sub.add_parser("smoke", help=cmd_smoke.__doc__)
     p.add_argument("--keep", help="run in this folder and keep it (default: a temporary one)")
-    p.set_defaults(fn=lambda a: __import__("replicate.smoke", fromlist=["x"]).main(a.keep))
+    p.set_defaults(fn=cmd_smoke)
 
     args = parser.parse_args(argv)
     try:

@@ -1,0 +1,134 @@
+"""The DVC pipeline: the tiny configuration end to end, stage order, ablations, bad input, resume."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from replicate.smoke import FIGURES, copy_repository, environment, run_tiny_pipeline
+
+ROOT = Path(__file__).resolve().parents[1]
+SPEEDS = [3, 5, 7]
+
+
+def git_copy(dest: Path, params: dict | None = None) -> Path:
+    copy_repository(ROOT, dest)
+    text = (ROOT / "params-tiny.yaml").read_text() if params is None else yaml.safe_dump(params)
+    (dest / "params.yaml").write_text(text)
+    env = environment()
+    for cmd in (["git", "init", "-q"], ["git", "add", "-A"], ["git", "commit", "-qm", "copy"]):
+        subprocess.run(cmd, cwd=dest, env=env, check=True, capture_output=True)
+    return dest
+
+
+def run(cmd, cwd, check=True, **kwargs):
+    return subprocess.run(cmd, cwd=cwd, env=environment(), text=True, capture_output=True,
+                          check=check, **kwargs)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    dest = tmp_path_factory.mktemp("tiny")
+    result = run_tiny_pipeline(dest, ROOT)
+    return dest, result
+
+
+@pytest.mark.slow
+def test_tiny_pipeline_runs_every_stage(tiny):
+    dest, result = tiny
+    assert result["table_rows"] == 6 and result["figures"] == FIGURES
+    for kind in ("teacher", "student"):
+        for v in SPEEDS:
+            m = json.loads((dest / f"reports/eval/{kind}_{v}ms.json").read_text())
+            assert m["n_drones"] == 10 and 0 <= m["success_rate"] <= 1
+            assert m["success_ci95"][0] <= m["success_rate"] <= m["success_ci95"][1]
+            assert sum(m["failures"].values()) + m["successes"] == m["n_drones"]
+    assert "| 3 m/s | State-based (teacher) |" in (dest / "reports/table2.md").read_text()
+
+
+@pytest.mark.slow
+def test_beta_ablation_changes_only_dagger_onward(tiny):
+    dest, _ = tiny
+    run(["git", "add", "-A"], dest)
+    run(["git", "commit", "-qm", "tiny results"], dest)
+    out = run(["dvc", "exp", "run", "--temp", "-S", "beta=0.95"], dest).stdout
+    ran = {line.split("'")[1] for line in out.splitlines() if line.startswith("Running stage")}
+    assert ran == ({f"dagger@{v}" for v in SPEEDS} | {f"evaluate@{v}" for v in SPEEDS}
+                   | {"table2", "figures"})
+    assert run(["git", "status", "--porcelain"], dest).stdout == ""  # the workspace is untouched
+
+
+def test_dry_run_lists_the_stages_in_order(tmp_path):
+    dest = git_copy(tmp_path)
+    # --force: without outputs on disk a plain --dry trips over DVC bug #9021.
+    dry = run(["dvc", "repro", "--dry", "--force"], dest).stdout
+    stages = [line.split("'")[1] for line in dry.splitlines() if line.startswith("Running stage")]
+    base = [s.split("@")[0] for s in stages]
+    order = ["forests", "teacher", "student_pretrain", "dagger", "evaluate", "table2", "figures"]
+    assert set(base) == set(order) and len(stages) == 3 + 4 * len(SPEEDS)
+    first = {name: base.index(name) for name in order}
+    for v in SPEEDS:
+        assert stages.index(f"teacher@{v}") < stages.index(f"dagger@{v}")
+        assert stages.index(f"student_pretrain@{v}") < stages.index(f"dagger@{v}")
+        assert stages.index(f"dagger@{v}") < stages.index(f"evaluate@{v}")
+    assert first["forests"] == 0 and base[-2:] == ["table2", "figures"]
+
+
+def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
+    dest = git_copy(tmp_path)
+    done = run(["replicate", "teacher", "--speed", "5"], dest, check=False)
+    assert done.returncode != 0 and "run `dvc repro forests` first" in done.stderr
+    run(["replicate", "forests"], dest)
+    done = run(["replicate", "dagger", "--speed", "5"], dest, check=False)
+    assert done.returncode != 0 and "run `dvc repro teacher@5` first" in done.stderr
+    done = run(["replicate", "evaluate", "--policy", "data/models/student_5ms", "--out", "x.json"],
+               dest, check=False)
+    assert done.returncode != 0 and "not a policy folder" in done.stderr
+
+
+@pytest.mark.parametrize("section, key, value, match", [
+    ("teacher", "learning_rate", -1.0, r"teacher.learning_rate must be in \(0"),
+    ("dagger", "iterations", 0, r"dagger.iterations must be in \[1"),
+    ("dagger", "horizon", "long", "dagger.horizon must be a number"),
+    (None, "beta", 1.5, r"beta must be in \[0, 1\]"),
+    ("teacher", "n_epoch", 3, "teacher: unknown key"),
+])
+def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
+    params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())
+    (params[section] if section else params)[key] = value
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    done = run(["replicate", "teacher", "--speed", "3"], tmp_path, check=False)
+    assert done.returncode != 0
+    import re
+    assert re.search(match, done.stderr), done.stderr
+    assert not (tmp_path / "data").exists()
+
+
+def test_killed_training_resumes_from_its_checkpoint(tmp_path):
+    params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())
+    params["teacher"].update(total_timesteps=8_000, n_envs=2, n_steps=100, batch_size=500)
+    dest = git_copy(tmp_path, params)
+    run(["replicate", "forests"], dest)
+    proc = subprocess.Popen(["replicate", "teacher", "--speed", "3"], cwd=dest,
+                            env=environment(), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    state = dest / ".checkpoints/teacher_3ms/state.json"
+    deadline = time.time() + 120
+    while not state.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert state.exists(), "no checkpoint was written"
+    assert not (dest / "data/models/teacher_3ms").exists()  # nothing half-written
+    done_before = json.loads(state.read_text())["interactions"]
+    assert 0 < done_before < 8_000
+    finished = run(["replicate", "teacher", "--speed", "3"], dest)
+    assert f"resuming from {done_before:,}" in finished.stdout + finished.stderr
+    record = json.loads((dest / "reports/training/teacher_3ms.json").read_text())
+    assert record["interactions"] >= 8_000
+    assert (dest / "data/models/teacher_3ms/meta.json").exists()
