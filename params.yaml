@@ -16,7 +16,7 @@ teacher:             # Table I
   total_timesteps: 20000000
   n_envs: 50
   n_steps: 500
-  batch_size: 12500        # Table I: 50000; 4x more updates per rollout at equal cost (README)
+  batch_size: 50000
   n_epochs: 5
   learning_rate: 0.0003
   gamma: 0.99

@@ -48,12 +48,16 @@ def test_bench_render_and_pool_250_images(benchmark, scene):
     assert len(out) == 250
 
 
+@pytest.mark.parametrize("regime", ["drifting", "hovering"])
 @pytest.mark.parametrize("kind", ["teacher", "student"])
-def test_bench_vec_env_step_50_forests(benchmark, kind, threads):
+def test_bench_vec_env_step_50_forests(benchmark, kind, regime, threads):
+    """'drifting': fixed random accelerations, so drones crash and respawn every few steps;
+    'hovering': zero actions, no respawns."""
     config = WorldConfig()
     env = SwarmVecEnv(config, generate_forests(config, 100, 0, Stream.TRAIN), 50, kind, seed=0)
     env.reset()
-    actions = np.random.default_rng(0).uniform(-0.3, 0.3, (env.num_envs, 3)).astype(np.float32)
+    scale = 0.3 if regime == "drifting" else 0.0
+    actions = np.random.default_rng(0).uniform(-scale, scale, (env.num_envs, 3)).astype(np.float32)
     benchmark(env.step, actions)
     benchmark.extra_info["drones"] = env.num_envs
 
