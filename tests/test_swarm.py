@@ -211,3 +211,15 @@ def test_cylinder_queries_match_brute_force(rng):
             path = start[e, i, :2] + s * (end[e, i, :2] - start[e, i, :2])
             gaps = np.linalg.norm(path[:, None] - centers[e][None], axis=2) - radii[e] - 0.25
             assert hit[e, i] == (gaps.min() < 0)
+
+
+def test_density_fraction_thins_the_forest(config, forests):
+    world = SwarmWorld(config, forests, 3, seed=0)
+    world.density_fraction = 0.25
+    world.reset()
+    on_map = world.centers[..., 0] > -1.0
+    assert (on_map.sum(axis=1) == 15).all()  # ceil(0.25 * 60)
+    assert (world.radii[~on_map] == 0).all()
+    world.density_fraction = 1.0
+    world.reset()
+    assert (world.centers[..., 0] > 0).sum() > 3 * 55

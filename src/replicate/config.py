@@ -107,6 +107,13 @@ class TeacherParams(Section):
     """value loss weight (Table I)"""
     net_arch: list[int] = spec([512, 512], 1)
     """policy and value MLPs (Table I)"""
+    log_std_init: float = spec(0.0, -5, 2)
+    """initial log std of the Gaussian policy (SB3's default 0)"""
+    curriculum: float = spec(0.0, 0, 1)
+    """share of the budget over which the training forests densify to the pinned density
+    (0: none)"""
+    curriculum_start: float = spec(0.0, 0, 1)
+    """share of the cylinders present when the curriculum starts"""
     checkpoint_every: int = spec(5, 1)
     """rollouts between checkpoints"""
 

@@ -57,6 +57,13 @@ class PPORun:
     vf_coef: float = 0.5
     stop_mean_vx: float | None = None
     """stop early once a rollout's mean v_x reaches this (student pre-training)"""
+    log_std_init: float = 0.0
+    """initial log standard deviation of the Gaussian policy"""
+    curriculum: float = 0.0
+    """share of the budget over which the forests densify from curriculum_start to the
+    pinned density (0: no curriculum)"""
+    curriculum_start: float = 0.0
+    """density fraction at the start of the curriculum"""
     extra_meta: dict = field(default_factory=dict)
 
 
@@ -92,11 +99,23 @@ class _RolloutLog(BaseCallback):
         self.vx_n += world.velocity[..., 0].size
         return not self.stop
 
+    def density_fraction(self) -> float:
+        """Curriculum: the share of each forest's cylinders present, ramping linearly to 1."""
+        run = self.run
+        if run.curriculum <= 0:
+            return 1.0
+        progress = self.num_timesteps / (run.curriculum * run.total_timesteps)
+        return min(1.0, run.curriculum_start + (1 - run.curriculum_start) * progress)
+
+    def _on_training_start(self) -> None:
+        self.training_env.unwrapped.world.density_fraction = self.density_fraction()
+
     def _on_rollout_end(self) -> None:
+        self.training_env.unwrapped.world.density_fraction = self.density_fraction()
         episodes = sum(self.outcomes.values())
         rate = lambda k: self.outcomes.get(k, 0) / episodes if episodes else float("nan")
         row = {"interactions": self.num_timesteps, "wall_time_s": round(self.wall_time(), 1),
-               "episodes": episodes, "success_rate": rate("GOAL"),
+               "density_fraction": self.density_fraction(), "episodes": episodes, "success_rate": rate("GOAL"),
                "cylinder_rate": rate("CYLINDER"), "drone_rate": rate("DRONE"),
                "out_of_map_rate": rate("OUT_OF_MAP"), "time_out_rate": rate("TIME_OUT"),
                "mean_vx": self.vx_sum / max(self.vx_n, 1),
@@ -153,7 +172,8 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
             batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,
             gae_lambda=run.gae_lambda, clip_range=run.clip_range, ent_coef=run.ent_coef,
             vf_coef=run.vf_coef, seed=run.seed, device="cpu",
-            policy_kwargs={"net_arch": {"pi": run.net_arch, "vf": run.value_arch}})
+            policy_kwargs={"net_arch": {"pi": run.net_arch, "vf": run.value_arch},
+                           "log_std_init": run.log_std_init})
         curve, wall_before, state = [], 0.0, None
 
     finished = state is not None and state["finished"]

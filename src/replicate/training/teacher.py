@@ -17,7 +17,8 @@ def teacher_run(params: Params) -> PPORun:
         n_envs=t.n_envs, n_steps=t.n_steps, batch_size=t.batch_size, n_epochs=t.n_epochs,
         learning_rate=t.learning_rate, gamma=t.gamma, gae_lambda=t.gae_lambda,
         clip_range=t.clip_range, ent_coef=t.ent_coef, vf_coef=t.vf_coef, net_arch=t.net_arch,
-        value_arch=t.net_arch, checkpoint_every=t.checkpoint_every, seed=params.seed)
+        value_arch=t.net_arch, checkpoint_every=t.checkpoint_every, seed=params.seed,
+        log_std_init=t.log_std_init, curriculum=t.curriculum, curriculum_start=t.curriculum_start)
 
 
 def train_teacher(params: Params, config: WorldConfig, forests: Forests, checkpoint,

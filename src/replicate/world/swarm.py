@@ -78,6 +78,9 @@ class SwarmWorld:
             raise ValueError(f"forests were drawn for length {forests.length:g} m, "
                              f"the world has length {config.length:g} m")
         self.config, self.forests, self.weights, self.respawn = config, forests, weights, respawn
+        self.density_fraction = 1.0
+        """share of each configuration's cylinders placed at a reset: a training curriculum's
+        knob; 1 is the pinned forest, and evaluation never changes it"""
         self.n_envs, self.n_drones = n_envs, config.n_drones
         self.rng = np.random.default_rng(seed)
         e, n, m = n_envs, config.n_drones, forests.radii.shape[1]
@@ -118,8 +121,14 @@ class SwarmWorld:
         self.forest_index[idx] = forest_index
         centers = (self.forests.centers[self.forest_index[idx]]
                    + self.rng.uniform(-jitter, jitter, self.centers[idx].shape))
-        self.centers[idx], self.radii[idx] = sort_by_x(centers,
-                                                       self.forests.radii[self.forest_index[idx]])
+        radii = self.forests.radii[self.forest_index[idx]].copy()
+        if self.density_fraction < 1.0:
+            # Cylinders are i.i.d., so the first k of a configuration are a sparser forest;
+            # the others go far off the map with radius 0, where nothing ever meets them.
+            k = int(np.ceil(self.density_fraction * radii.shape[1]))
+            centers[:, k:] = (-1e6, 0.0)
+            radii[:, k:] = 0.0
+        self.centers[idx], self.radii[idx] = sort_by_x(centers, radii)
         self.steps[idx] = 0
         drones = np.zeros((self.n_envs, self.n_drones), dtype=bool)
         drones[idx] = True
