@@ -154,7 +154,7 @@ class DaggerParams(Section):
     """swarms rolled out per iteration"""
     horizon: int = spec(250, 1)
     """T, steps per trajectory"""
-    gradient_steps: int = spec(50, 1)
+    gradient_steps: int = spec(20, 1)
     """minibatch updates per iteration (bounded, whatever the dataset size)"""
     batch_size: int = spec(512, 1)
     """minibatch size"""
