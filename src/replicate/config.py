@@ -114,6 +114,8 @@ class TeacherParams(Section):
     (0: none)"""
     curriculum_start: float = spec(0.0, 0, 1)
     """share of the cylinders present when the curriculum starts"""
+    reward_clip: float = spec(10.0, 0, open_low=True)
+    """normalised rewards are clipped to +-this; at SB3's 10, -1000 and -450 both clip to -10"""
     checkpoint_every: int = spec(5, 1)
     """rollouts between checkpoints"""
 

@@ -64,6 +64,8 @@ class PPORun:
     pinned density (0: no curriculum)"""
     curriculum_start: float = 0.0
     """density fraction at the start of the curriculum"""
+    reward_clip: float = 10.0
+    """VecNormalize clips normalised rewards to +-this (SB3's default 10)"""
     extra_meta: dict = field(default_factory=dict)
 
 
@@ -166,7 +168,7 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
         curve, wall_before = state["curve"], state["wall_time_s"]
         tqdm.write(f"{run.name}: resuming from {state['interactions']:,} interactions")
     else:
-        venv = VecNormalize(VecMonitor(env), gamma=run.gamma)
+        venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
         model = PPO(
             "MlpPolicy", venv, learning_rate=run.learning_rate, n_steps=run.n_steps,
             batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,

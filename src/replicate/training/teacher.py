@@ -18,7 +18,8 @@ def teacher_run(params: Params) -> PPORun:
         learning_rate=t.learning_rate, gamma=t.gamma, gae_lambda=t.gae_lambda,
         clip_range=t.clip_range, ent_coef=t.ent_coef, vf_coef=t.vf_coef, net_arch=t.net_arch,
         value_arch=t.net_arch, checkpoint_every=t.checkpoint_every, seed=params.seed,
-        log_std_init=t.log_std_init, curriculum=t.curriculum, curriculum_start=t.curriculum_start)
+        log_std_init=t.log_std_init, curriculum=t.curriculum, curriculum_start=t.curriculum_start,
+        reward_clip=t.reward_clip)
 
 
 def train_teacher(params: Params, config: WorldConfig, forests: Forests, checkpoint,
