@@ -1,14 +1,19 @@
-"""The teacher's reward, Eqs. (3)-(5), with the paper's lambda values."""
+"""The teacher's reward, Eqs. (3)-(5), with the paper's lambda values.
+
+Each term is a scalar function of one drone (numba-compiled, callable from Python too);
+:func:`step_reward` applies Eqs. (3)-(4) to every drone of every swarm in one compiled pass.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from typing import NamedTuple
 
+import numba
 import numpy as np
 
 
-@dataclass(frozen=True)
-class RewardWeights:
+class RewardWeights(NamedTuple):
     """Coefficients of Eq. (5) and the terminal rewards of Eq. (3)."""
 
     velocity: float = -0.065
@@ -39,55 +44,99 @@ class RewardWeights:
     """r_surv while 2 m < z < 8 m"""
     survive_outside_band: float = 0.03
     """r_surv otherwise"""
-    band: tuple[float, float] = (2.0, 8.0)
-    """the rewarded altitude band, m"""
+    band_low: float = 2.0
+    """lower edge of the rewarded altitude band, m"""
+    band_high: float = 8.0
+    """upper edge of the rewarded altitude band, m"""
 
 
-def velocity_reward(w: RewardWeights, velocity: np.ndarray, reference: np.ndarray) -> np.ndarray:
+@numba.njit(cache=True)
+def velocity_term(w, vx, vy, vz, ref_x, ref_y, ref_z):
     """r_vel = lambda_1 ||v - v_ref||^2."""
-    return w.velocity * np.sum((velocity - reference) ** 2, axis=-1)
+    return w.velocity * ((vx - ref_x) ** 2 + (vy - ref_y) ** 2 + (vz - ref_z) ** 2)
 
 
-def obstacle_reward(w: RewardWeights, surface_distance: np.ndarray) -> np.ndarray:
-    """r_obs = sum_i lambda_2 exp(-d_i) over the closest cylinders with d_i < 0.5 m.
-
-    :param surface_distance: (..., 6) drone centre to cylinder surface, m
-    """
-    near = surface_distance < w.obstacle_distance
-    return w.obstacle * np.sum(near * np.exp(-surface_distance), axis=-1)
-
-
-def swarm_reward(w: RewardWeights, distance: np.ndarray, present: np.ndarray) -> np.ndarray:
-    """r_swarm: lambda_3 (d - 3) beyond 3 m, lambda_4 exp(-d) within 0.7 m, per other drone.
-
-    :param distance: (..., K) centre distances to the other drones, m
-    :param present: (..., K) which of them are still flying
-    """
-    far = (distance > w.cohesion_distance) * (w.cohesion * (distance - w.cohesion_distance))
-    close = (distance < w.separation_distance) * (w.separation * np.exp(-distance))
-    return np.sum(present * (far + close), axis=-1)
+@numba.njit(cache=True)
+def obstacle_term(w, surface_distance):
+    """One cylinder's share of r_obs: lambda_2 exp(-d) if d < 0.5 m (d to its surface)."""
+    if surface_distance < w.obstacle_distance:
+        return w.obstacle * math.exp(-surface_distance)
+    return 0.0
 
 
-def acceleration_reward(w: RewardWeights, acceleration: np.ndarray,
-                        previous: np.ndarray) -> np.ndarray:
+@numba.njit(cache=True)
+def swarm_term(w, distance):
+    """One other drone's share of r_swarm: lambda_3 (d - 3) beyond 3 m, lambda_4 exp(-d) within 0.7 m."""
+    if distance > w.cohesion_distance:
+        return w.cohesion * (distance - w.cohesion_distance)
+    if distance < w.separation_distance:
+        return w.separation * math.exp(-distance)
+    return 0.0
+
+
+@numba.njit(cache=True)
+def acceleration_term(w, ax, ay, az, prev_x, prev_y, prev_z):
     """r_acc = lambda_5 ||a_t|| + lambda_6 ||a_t - a_{t-1}||^2, accelerations in m/s^2."""
-    jerk = acceleration - previous
-    return (w.acceleration * np.sqrt(np.sum(acceleration * acceleration, axis=-1))
-            + w.jerk * np.sum(jerk * jerk, axis=-1))
+    jerk2 = (ax - prev_x) ** 2 + (ay - prev_y) ** 2 + (az - prev_z) ** 2
+    return w.acceleration * math.sqrt(ax * ax + ay * ay + az * az) + w.jerk * jerk2
 
 
-def survival_reward(w: RewardWeights, altitude: np.ndarray) -> np.ndarray:
+@numba.njit(cache=True)
+def survival_term(w, z):
     """r_surv: 0.06 inside the 2-8 m band, 0.03 outside (0 on collision, set by Eq. 3)."""
-    low, high = w.band
-    inside = (altitude > low) & (altitude < high)
-    return np.where(inside, w.survive_inside_band, w.survive_outside_band)
+    return w.survive_inside_band if w.band_low < z < w.band_high else w.survive_outside_band
 
 
-def total_reward(w: RewardWeights, *, out_of_map: np.ndarray, collided: np.ndarray,
-                 reached: np.ndarray, shaped: np.ndarray) -> np.ndarray:
-    """Eq. (3): the first case that applies, in the paper's order.
+@numba.njit(cache=True)
+def terminal_case(w, out_of_map, collided, reached, shaped):
+    """Eq. (3): the first case that applies, in the paper's order."""
+    if out_of_map:
+        return w.out_of_map
+    if collided:
+        return w.collision
+    if reached:
+        return w.goal
+    return shaped
 
-    :param shaped: r_tot of Eq. (4)
+
+def step_reward(w: RewardWeights, out_of_map: np.ndarray, collided: np.ndarray,
+                reached: np.ndarray, velocity: np.ndarray, reference: np.ndarray,
+                surface: np.ndarray, distance: np.ndarray, present: np.ndarray,
+                acceleration: np.ndarray, previous: np.ndarray,
+                altitude: np.ndarray) -> np.ndarray:
+    """Eq. (3) for every drone, with r_tot of Eq. (4) where no terminal case applies.
+
+    :param out_of_map: (E, N) the drone left the map
+    :param collided: (E, N) it hit a cylinder or a drone
+    :param reached: (E, N) it reached the goal line
+    :param velocity: (E, N, 3) v after the step
+    :param reference: (3,) v_ref
+    :param surface: (E, N, 6) distances to the closest cylinders' surfaces
+    :param distance: (E, N, N-1) distances to the other drones
+    :param present: (E, N, N-1) which other drones are still flying
+    :param acceleration: (E, N, 3) applied a_t, m/s^2
+    :param previous: (E, N, 3) a_{t-1}
+    :param altitude: (E, N) z after the step
+    :return: (E, N)
     """
-    return np.where(out_of_map, w.out_of_map,
-                    np.where(collided, w.collision, np.where(reached, w.goal, shaped)))
+    out = np.empty(altitude.shape)
+    _reward_kernel(w, out_of_map, collided, reached, velocity, reference, surface, distance,
+                   present, acceleration, previous, altitude, out)
+    return out
+
+
+@numba.njit(cache=True)
+def _reward_kernel(w, out_of_map, collided, reached, velocity, reference, surface, distance,
+                   present, acceleration, previous, altitude, out):
+    for e in range(out.shape[0]):
+        for i in range(out.shape[1]):
+            v, a, p = velocity[e, i], acceleration[e, i], previous[e, i]
+            total = velocity_term(w, v[0], v[1], v[2], reference[0], reference[1], reference[2])
+            for m in range(surface.shape[2]):
+                total += obstacle_term(w, surface[e, i, m])
+            for k in range(distance.shape[2]):
+                if present[e, i, k]:
+                    total += swarm_term(w, distance[e, i, k])
+            total += acceleration_term(w, a[0], a[1], a[2], p[0], p[1], p[2])
+            total += survival_term(w, altitude[e, i])
+            out[e, i] = terminal_case(w, out_of_map[e, i], collided[e, i], reached[e, i], total)

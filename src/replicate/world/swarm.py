@@ -191,13 +191,8 @@ class SwarmWorld:
         reached = position[..., 0] >= c.length - c.goal_margin
 
         present = flying[:, self.others]  # (E, N, N-1): which other drones still fly
-        shaped = (R.velocity_reward(w, velocity, self.reference)
-                  + R.obstacle_reward(w, surface)
-                  + R.swarm_reward(w, distance, present)
-                  + R.acceleration_reward(w, acc, self.acceleration)
-                  + R.survival_reward(w, position[..., 2]))
-        reward = R.total_reward(w, out_of_map=out, collided=collided, reached=reached,
-                                shaped=shaped)
+        reward = R.step_reward(w, out, collided, reached, velocity, self.reference, surface,
+                               distance, present, acc, self.acceleration, position[..., 2])
         terminated = flying & (out | collided | reached)
         self.steps += 1
         timed_out = (self.steps >= c.max_steps)[:, None] & flying & ~terminated

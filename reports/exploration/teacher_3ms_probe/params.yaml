@@ -1,0 +1,54 @@
+# The full configuration: the paper's values where it gives them (Table I, Sec. II-III).
+seed: 0
+beta: 0.99          # DAgger mixing, Alg. 1 line 6 (top level: `dvc exp run -S beta=0.95`)
+speeds: [3, 5, 7]   # target v_x, m/s
+threads: 1          # torch threads
+
+forests:
+  n_train: 100       # Sec. II-B
+  n_validation: 20
+  n_evaluation: 100  # Sec. III: 100 experiments
+  train_length: 80
+  eval_length: 45
+  density: 0.04      # pinned (the paper is silent)
+
+teacher:             # Table I
+  total_timesteps: 20000000
+  n_envs: 50
+  n_steps: 500
+  batch_size: 12500        # Table I: 50000; 4x more updates per rollout at equal cost (README)
+  n_epochs: 5
+  learning_rate: 0.0003
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.0
+  vf_coef: 0.5
+  net_arch: [512, 512]
+  checkpoint_every: 5
+
+student_pretrain:
+  max_timesteps: 1000000   # Sec. III: about 1 M
+  n_envs: 50
+  n_steps: 100
+  batch_size: 5000
+  n_epochs: 5
+  learning_rate: 0.0003
+  net_arch: [2048, 2048]   # Sec. II-C
+  value_arch: [512, 512]
+  forward_fraction: 0.8
+  checkpoint_every: 5
+
+dagger:
+  iterations: 300          # 300 x 5 drones x 250 steps = 375,000 interactions (Sec. III)
+  n_envs: 1
+  horizon: 250             # T
+  gradient_steps: 50
+  batch_size: 512
+  learning_rate: 0.0001
+  validate_every: 10
+  validation_episodes: 10
+
+evaluate:
+  episodes: 100
+  trajectories: 5
