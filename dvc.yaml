@@ -128,6 +128,23 @@ stages:
       - reports/eval/student_${item.speed}ms.json:
           cache: false
 
+  density:
+    matrix:
+      speed: ${speeds}
+    cmd: replicate density --speed ${item.speed}
+    deps:
+      - data/models/teacher_${item.speed}ms
+      - data/models/student_${item.speed}ms
+      - src/replicate/evaluation/evaluate.py
+      - src/replicate/world
+    params:
+      - seed
+      - forests.eval_length
+      - density
+    metrics:
+      - reports/density/${item.speed}ms.json:
+          cache: false
+
   table2:
     cmd: replicate table2
     deps:
@@ -150,6 +167,7 @@ stages:
       - data/trajectories
       - reports/curves
       - reports/eval
+      - reports/density
     outs:
       - reports/figures:
           cache: false

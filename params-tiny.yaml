@@ -53,3 +53,7 @@ dagger:
 evaluate:
   episodes: 2
   trajectories: 2
+
+density:              # issue: success against forest density, shipped policies, no retraining
+  values: [0.02, 0.06]
+  episodes: 1

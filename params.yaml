@@ -52,3 +52,7 @@ dagger:
 evaluate:
   episodes: 100
   trajectories: 5
+
+density:              # issue: success against forest density, shipped policies, no retraining
+  values: [0.02, 0.03, 0.04, 0.05, 0.06]
+  episodes: 100

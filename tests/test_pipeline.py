@@ -50,6 +50,10 @@ def test_tiny_pipeline_runs_every_stage(tiny):
             assert m["success_ci95"][0] <= m["success_rate"] <= m["success_ci95"][1]
             assert sum(m["failures"].values()) + m["successes"] == m["n_drones"]
     assert "| 3 m/s | State-based (teacher) |" in (dest / "reports/table2.md").read_text()
+    for v in SPEEDS:
+        rows = json.loads((dest / f"reports/density/{v}ms.json").read_text())["results"]
+        assert sorted((r["kind"], r["density"]) for r in rows) == [
+            ("student", 0.02), ("student", 0.06), ("teacher", 0.02), ("teacher", 0.06)]
 
 
 @pytest.mark.slow
@@ -59,7 +63,7 @@ def test_beta_ablation_changes_only_dagger_onward(tiny):
     run(["git", "commit", "-qm", "tiny results"], dest)
     out = run(["dvc", "exp", "run", "--temp", "-S", "beta=0.95"], dest).stdout
     ran = {line.split("'")[1] for line in out.splitlines() if line.startswith("Running stage")}
-    assert ran == ({f"dagger@{v}" for v in SPEEDS} | {f"evaluate@{v}" for v in SPEEDS}
+    assert ran == ({f"{stage}@{v}" for stage in ("dagger", "evaluate", "density") for v in SPEEDS}
                    | {"table2", "figures"})
     assert run(["git", "status", "--porcelain"], dest).stdout == ""  # the workspace is untouched
 
@@ -70,13 +74,15 @@ def test_dry_run_lists_the_stages_in_order(tmp_path):
     dry = run(["dvc", "repro", "--dry", "--force"], dest).stdout
     stages = [line.split("'")[1] for line in dry.splitlines() if line.startswith("Running stage")]
     base = [s.split("@")[0] for s in stages]
-    order = ["forests", "teacher", "student_pretrain", "dagger", "evaluate", "table2", "figures"]
-    assert set(base) == set(order) and len(stages) == 3 + 4 * len(SPEEDS)
+    order = ["forests", "teacher", "student_pretrain", "dagger", "evaluate", "density", "table2",
+             "figures"]
+    assert set(base) == set(order) and len(stages) == 3 + 5 * len(SPEEDS)
     first = {name: base.index(name) for name in order}
     for v in SPEEDS:
         assert stages.index(f"teacher@{v}") < stages.index(f"dagger@{v}")
         assert stages.index(f"student_pretrain@{v}") < stages.index(f"dagger@{v}")
         assert stages.index(f"dagger@{v}") < stages.index(f"evaluate@{v}")
+        assert stages.index(f"dagger@{v}") < stages.index(f"density@{v}")
     assert first["forests"] == 0 and base[-2:] == ["table2", "figures"]
 
 

@@ -154,6 +154,30 @@ def cmd_evaluate(args) -> None:
                                                "max_vx", "failures")}))
 
 
+def cmd_density(args) -> None:
+    """Stage density@speed: teacher and student in fresh forests of each density."""
+    from replicate.evaluation.evaluate import evaluate_policy
+    from replicate.policies import load_policy
+    from replicate.world.config import WorldConfig
+    from replicate.world.forest import Stream, generate_forests
+
+    params = _params(args)
+    v = args.speed
+    _check_speed(v)
+    policies = {kind: load_policy(paths.require(paths.model_dir(kind, v), stage))
+                for kind, stage in [("teacher", f"teacher@{v:g}"), ("student", f"dagger@{v:g}")]}
+    rows = []
+    for density in params.density.values:
+        config = WorldConfig(speed=v, length=params.forests.eval_length, density=density)
+        forests = generate_forests(config, params.density.episodes, params.seed, Stream.EVALUATION)
+        for kind, policy in policies.items():
+            m = evaluate_policy(policy, config, forests, params.density.episodes,
+                                seed=params.seed, progress=False).metrics()
+            rows.append({"kind": kind, "density": density, **m})
+            print(f"{kind} density {density:g}: success {m['success_rate']:.3f}")
+    paths.write_json(paths.density_file(v), {"speed": v, "results": rows})
+
+
 def cmd_table2(args) -> None:
     """Stage table2: reports/table2.md and .csv."""
     from replicate.evaluation.table2 import table_rows, to_csv, to_markdown
@@ -215,6 +239,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--threads", type=int, default=2, help="torch threads")
     p.set_defaults(fn=cmd_evaluate)
 
+    p = sub.add_parser("density", help=cmd_density.__doc__)
+    p.add_argument("--speed", type=float, required=True, help="target v_x, m/s")
+    p.set_defaults(fn=cmd_density)
     sub.add_parser("table2", help=cmd_table2.__doc__).set_defaults(fn=cmd_table2)
     sub.add_parser("figures", help=cmd_figures.__doc__).set_defaults(fn=cmd_figures)
     p = sub.add_parser("smoke", help=cmd_smoke.__doc__)

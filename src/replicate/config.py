@@ -179,6 +179,16 @@ class EvaluateParams(Section):
 
 
 @dataclass
+class DensityParams(Section):
+    """Stage ``density@speed``: the shipped policies at other forest densities (no retraining)."""
+
+    values: list[float] = spec([0.02, 0.03, 0.04, 0.05, 0.06], 0, open_low=True)
+    """densities, cylinders per m^2"""
+    episodes: int = spec(100, 1)
+    """experiments per density"""
+
+
+@dataclass
 class Params:
     """All of params.yaml."""
 
@@ -195,10 +205,11 @@ class Params:
     student_pretrain: PretrainParams = field(default_factory=PretrainParams)
     dagger: DaggerParams = field(default_factory=DaggerParams)
     evaluate: EvaluateParams = field(default_factory=EvaluateParams)
+    density: DensityParams = field(default_factory=DensityParams)
 
 
 SECTIONS = {"forests": ForestParams, "teacher": TeacherParams, "student_pretrain": PretrainParams,
-            "dagger": DaggerParams, "evaluate": EvaluateParams}
+            "dagger": DaggerParams, "evaluate": EvaluateParams, "density": DensityParams}
 
 
 @dataclass

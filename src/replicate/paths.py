@@ -45,6 +45,11 @@ def eval_file(kind: str, speed: float) -> Path:
     return REPORTS / "eval" / f"{kind}_{tag(speed)}.json"
 
 
+def density_file(speed: float) -> Path:
+    """reports/density/<v>ms.json: success rate against forest density"""
+    return REPORTS / "density" / f"{tag(speed)}.json"
+
+
 def trajectory_file(kind: str, speed: float) -> Path:
     """data/trajectories/<kind>_<v>ms.npz: trajectories for the figures"""
     return DATA / "trajectories" / f"{kind}_{tag(speed)}.npz"

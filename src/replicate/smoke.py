@@ -18,9 +18,11 @@ from pathlib import Path
 
 import yaml
 
-STAGES = ["forests", "teacher", "student_pretrain", "dagger", "evaluate", "table2", "figures"]
+STAGES = ["forests", "teacher", "student_pretrain", "dagger", "evaluate", "density", "table2",
+          "figures"]
 FIGURES = ["fig3_training_forest", "fig4_depth_minpool", "fig5_student_trajectories",
-           "fig6_teacher_avoidance", "fig7_teacher_vs_student", "training_curves"]
+           "fig6_teacher_avoidance", "fig7_teacher_vs_student", "training_curves",
+           "success_vs_density"]
 
 
 def _run(cmd: list[str], cwd: Path, env: dict) -> str:
@@ -72,7 +74,8 @@ def run_tiny_pipeline(dest: Path, source: Path = Path(".")) -> dict:
 
     lock = yaml.safe_load((dest / "dvc.lock").read_text())["stages"]
     speeds = yaml.safe_load((dest / "params.yaml").read_text())["speeds"]
-    expected = ["forests", "table2", "figures"] + [f"{s}@{v}" for s in STAGES[1:5] for v in speeds]
+    expected = ["forests", "table2", "figures"] + [f"{s}@{v}" for s in STAGES[1:6]
+                                                  for v in speeds]
     missing = [s for s in expected if s not in lock]
     table = (dest / "reports" / "table2.md").read_text().splitlines()
     rows = [line for line in table if line.startswith("| ") and "m/s |" in line]
