@@ -42,3 +42,12 @@ def test_forests_for_another_map(config):
     forests = generate_forests(WorldConfig(length=45.0), 1, 0, Stream.EVALUATION)
     with pytest.raises(ValueError, match="length"):
         SwarmWorld(config, forests, 1)
+
+
+def test_threads_hold_for_torch_after_a_numba_kernel():
+    import torch
+    from replicate.cli import set_threads
+
+    set_threads(1)
+    replicate.depth_features(np.array([[0, 0, 5.0]]), [0.0], np.array([[5.0, 0.0]]), [1.0])
+    assert torch.get_num_threads() == 1

@@ -16,10 +16,21 @@ from replicate.config import Params, load_params
 
 def _params(args) -> Params:
     params = load_params(args.params)
+    set_threads(params.threads)
+    return params
+
+
+def set_threads(n: int) -> None:
+    """Use ``n`` threads in torch and in the numba kernels.
+
+    Both share one OpenMP runtime, and a numba parallel kernel resets OpenMP's thread count to
+    numba's own, so setting torch's alone does not hold.
+    """
+    import numba
     import torch  # deferred: `replicate --help` should not pay for it
 
-    torch.set_num_threads(params.threads)
-    return params
+    numba.set_num_threads(min(n, numba.config.NUMBA_NUM_THREADS))
+    torch.set_num_threads(n)
 
 
 def _fingerprint(*parts) -> str:
@@ -128,9 +139,7 @@ def cmd_evaluate(args) -> None:
                          "first with `dvc repro`, or pass a folder under data/models/")
     policy = load_policy(policy_dir)
     speed = args.speed if args.speed is not None else policy.speed
-    import torch
-
-    torch.set_num_threads(args.threads)
+    set_threads(args.threads)
     if args.forests:
         forests = Forests.load(paths.require(Path(args.forests), "forests"))
         config = WorldConfig(speed=speed, length=forests.length)
