@@ -143,15 +143,18 @@ class SwarmWorld:
         if count == 0:
             return
         c = self.config
-        slot_y = np.broadcast_to(self.slots, drones.shape)[drones]
+        env_idx, drone_idx = np.nonzero(drones)
         offset = self.rng.uniform(-c.start_jitter, c.start_jitter, (count, 2))
-        self.position[drones] = np.column_stack(
-            [c.start_x + offset[:, 0], slot_y + offset[:, 1], np.full(count, c.start_z)])
-        self.velocity[drones] = 0.0
-        self.acceleration[drones] = 0.0
-        self.yaw[drones] = 0.0
-        self.alive[drones] = True
-        self.update_closest(np.flatnonzero(drones.any(axis=1)))
+        start = np.empty((count, 3))
+        start[:, 0] = c.start_x + offset[:, 0]
+        start[:, 1] = self.slots[drone_idx] + offset[:, 1]
+        start[:, 2] = c.start_z
+        self.position[env_idx, drone_idx] = start
+        self.velocity[env_idx, drone_idx] = 0.0
+        self.acceleration[env_idx, drone_idx] = 0.0
+        self.yaw[env_idx, drone_idx] = 0.0
+        self.alive[env_idx, drone_idx] = True
+        self.update_closest(np.unique(env_idx))
 
     def update_closest(self, envs=slice(None)) -> None:
         """Recompute the closest cylinders (o_obs) of the swarms ``envs`` after drones moved."""
