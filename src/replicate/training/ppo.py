@@ -185,7 +185,6 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
         log = _RolloutLog(run, checkpoint, fingerprint, curve, wall_before, progress)
         if remaining > 0 and not finished:
             model.learn(remaining, callback=log, reset_num_timesteps=False)
-        finished = finished or log.stop
     wall_time = log.wall_time()
     save_checkpoint(checkpoint, model, fingerprint, curve, wall_time, finished=True)
 
