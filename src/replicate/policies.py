@@ -53,10 +53,6 @@ class Normalization:
         return np.clip((obs - self.mean) / np.sqrt(self.var + self.epsilon),
                        -self.clip, self.clip).astype(np.float32)
 
-    @classmethod
-    def identity(cls, dim: int) -> "Normalization":
-        return cls(np.zeros(dim), np.ones(dim) - 1e-8)
-
 
 @dataclass
 class Policy:

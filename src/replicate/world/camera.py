@@ -24,13 +24,11 @@ import numpy as np
 from replicate.world.config import CameraConfig
 
 CYLINDER_HEIGHT = 12.0
+_DEFAULT_CAMERA = CameraConfig()
 
 
 def _camera(overrides: dict) -> CameraConfig:
     return CameraConfig(**overrides) if overrides else _DEFAULT_CAMERA
-
-
-_DEFAULT_CAMERA = CameraConfig()
 
 
 def _check_scene(positions: np.ndarray, centers: np.ndarray, radii: np.ndarray,
