@@ -1,10 +1,8 @@
 """The DVC pipeline: the tiny configuration end to end, stage order, ablations, bad input, resume."""
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 

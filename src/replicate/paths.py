@@ -6,7 +6,9 @@ import csv
 import io
 import json
 import os
+import shutil
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 DATA = Path("data")
@@ -91,3 +93,23 @@ def write_csv(path: Path, rows: list[dict]) -> None:
     writer.writeheader()
     writer.writerows(rows)
     write_text(path, out.getvalue())
+
+
+@contextmanager
+def atomic_folder(path: Path):
+    """Yield a temporary folder beside ``path`` that replaces ``path`` once the block succeeds.
+
+    An interrupted or failed write leaves the old folder (or none), never a half-written one.
+
+    :param path: the folder to write
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}."))
+    try:
+        yield tmp
+        if path.exists():
+            shutil.rmtree(path)
+        os.replace(tmp, path)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import torch
 from torch import nn
+
+from replicate.paths import atomic_folder
 
 
 def build_mlp(in_dim: int, net_arch: list[int], out_dim: int = 3) -> nn.Sequential:
@@ -88,20 +88,12 @@ class Policy:
 
         :param path: destination folder
         """
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}."))
-        try:
+        with atomic_folder(path) as tmp:
             torch.save(self.net.state_dict(), tmp / "policy.pt")
             n = self.normalization
             np.savez(tmp / "normalization.npz", mean=n.mean, var=n.var, clip=n.clip,
                      epsilon=n.epsilon)
             (tmp / "meta.json").write_text(json.dumps(self.meta, indent=2) + "\n")
-            if path.exists():
-                shutil.rmtree(path)
-            os.replace(tmp, path)
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def load_policy(path: str | os.PathLike) -> Policy:

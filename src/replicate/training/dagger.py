@@ -4,10 +4,6 @@ teacher, aggregate, retrain the student, keep the best on the validation forests
 from __future__ import annotations
 
 import copy
-import json
-import os
-import shutil
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,6 +14,7 @@ from tqdm import tqdm
 
 from replicate.config import DaggerParams
 from replicate.evaluation.evaluate import evaluate_policy
+from replicate.paths import atomic_folder
 from replicate.policies import Policy
 from replicate.world.config import WorldConfig
 from replicate.world.forest import Forests
@@ -162,19 +159,15 @@ def run_dagger(teacher: Policy, student: Policy, params: DaggerParams, beta: flo
 def _save(path: Path, fingerprint: str, iteration: int, student: Policy, optimizer, best_net,
           best_score: float, best_iteration: int, curve: list[dict], wall: float,
           data: DaggerData, rng, world: SwarmWorld) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}."))
-    torch.save({"net": student.net.state_dict(), "optimizer": optimizer.state_dict(),
-                "best_net": best_net, "best_score": best_score,
-                "best_iteration": best_iteration, "iteration": iteration, "curve": curve,
-                "wall": wall, "size": data.size, "rng": rng.bit_generator.state,
-                "world_rng": world.rng.bit_generator.state}, tmp / "state.pt")
-    np.save(tmp / "obs.npy", data.obs[:data.size])
-    np.save(tmp / "labels.npy", data.labels[:data.size])
-    (tmp / "fingerprint").write_text(fingerprint)
-    if path.exists():
-        shutil.rmtree(path)
-    os.replace(tmp, path)
+    with atomic_folder(path) as tmp:
+        torch.save({"net": student.net.state_dict(), "optimizer": optimizer.state_dict(),
+                    "best_net": best_net, "best_score": best_score,
+                    "best_iteration": best_iteration, "iteration": iteration, "curve": curve,
+                    "wall": wall, "size": data.size, "rng": rng.bit_generator.state,
+                    "world_rng": world.rng.bit_generator.state}, tmp / "state.pt")
+        np.save(tmp / "obs.npy", data.obs[:data.size])
+        np.save(tmp / "labels.npy", data.labels[:data.size])
+        (tmp / "fingerprint").write_text(fingerprint)
 
 
 def _load(path: Path, fingerprint: str) -> dict | None:

@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
-import shutil
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,6 +15,7 @@ from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 from tqdm import tqdm
 
 from replicate.envs.vec_env import SwarmVecEnv
+from replicate.paths import atomic_folder
 from replicate.policies import Policy, from_sb3
 from replicate.world.config import WorldConfig
 from replicate.world.forest import Forests
@@ -137,16 +135,12 @@ class _RolloutLog(BaseCallback):
 def save_checkpoint(path: Path, model: PPO, fingerprint: str, curve: list[dict],
                     wall_time: float, finished: bool) -> None:
     """Write model, normalisation and curve to ``path`` atomically."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}."))
-    model.save(tmp / "model.zip")
-    model.get_env().save(str(tmp / "vecnormalize.pkl"))
-    state = {"fingerprint": fingerprint, "interactions": int(model.num_timesteps),
-             "wall_time_s": wall_time, "finished": finished, "curve": curve}
-    (tmp / "state.json").write_text(json.dumps(state))
-    if path.exists():
-        shutil.rmtree(path)
-    os.replace(tmp, path)
+    with atomic_folder(path) as tmp:
+        model.save(tmp / "model.zip")
+        model.get_env().save(str(tmp / "vecnormalize.pkl"))
+        state = {"fingerprint": fingerprint, "interactions": int(model.num_timesteps),
+                 "wall_time_s": wall_time, "finished": finished, "curve": curve}
+        (tmp / "state.json").write_text(json.dumps(state))
 
 
 def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Path,
