@@ -28,6 +28,7 @@ stages:
       - src/replicate/training/teacher.py
     params:
       - seed
+      - control_steps
       - teacher
     outs:
       - data/models/teacher_${item.speed}ms:
@@ -53,6 +54,7 @@ stages:
       - src/replicate/training/student.py
     params:
       - seed
+      - control_steps
       - student_pretrain
     outs:
       - data/models/student_pretrain_${item.speed}ms:
@@ -79,6 +81,7 @@ stages:
       - src/replicate/evaluation/evaluate.py
     params:
       - seed
+      - control_steps
       - beta
       - dagger
     outs:

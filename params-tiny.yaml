@@ -4,6 +4,7 @@ seed: 0
 beta: 0.99
 speeds: [3, 5, 7]
 threads: 1
+control_steps: 5
 
 forests:
   n_train: 4

@@ -3,6 +3,7 @@ seed: 0
 beta: 0.99          # DAgger mixing, Alg. 1 line 6 (top level: `dvc exp run -S beta=0.95`)
 speeds: [3, 5, 7]   # target v_x, m/s
 threads: 2          # torch threads
+control_steps: 5    # each policy action is held 5 x dt = 0.1 s (our deviation: a 10 Hz policy)
 
 forests:
   n_train: 100       # Sec. II-B
@@ -12,11 +13,11 @@ forests:
   eval_length: 45
   density: 0.04      # pinned (the paper is silent)
 
-teacher:             # Table I
-  total_timesteps: 20000000
+teacher:             # Table I where it works; the deviations are measured in the README
+  total_timesteps: 10000000   # policy decisions (each held 5 x dt)
   n_envs: 50
-  n_steps: 500
-  batch_size: 50000
+  n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
+  batch_size: 6250   # Table I: 50,000
   n_epochs: 5
   learning_rate: 0.0003
   gamma: 0.99
@@ -25,6 +26,10 @@ teacher:             # Table I
   ent_coef: 0.0
   vf_coef: 0.5
   net_arch: [512, 512]
+  log_std_init: -1.5     # SB3: 0, i.e. +-15 m/s^2 white noise at the start
+  curriculum: 0.5        # forests densify over the first half of the budget...
+  curriculum_start: 0.1  # ...from 10 % of their cylinders
+  reward_clip: 1000.0    # SB3: 10, which clips -1000 and -450 alike
   checkpoint_every: 5
 
 student_pretrain:

@@ -24,7 +24,7 @@ def test_spaces_and_shapes(kind):
     env = make_env(kind)
     obs = env.reset()
     assert env.num_envs == 15
-    assert obs.shape == (15, 40 if kind == "teacher" else 214) and obs.dtype == np.float32
+    assert obs.shape == (15, 42 if kind == "teacher" else 216) and obs.dtype == np.float32
     assert env.observation_space.contains(obs[0])
     obs, reward, done, infos = env.step(np.stack([env.action_space.sample() for _ in range(15)]))
     assert obs.shape[0] == reward.shape[0] == done.shape[0] == len(infos) == 15

@@ -1,5 +1,7 @@
 """The swarm world: observation slots, collisions, outcomes, determinism."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -40,6 +42,14 @@ def test_quad_observation_slots():
     np.testing.assert_allclose(quad[3:6], np.array([3.0, -6.0, 1.5]) * 0.02)  # v
     assert quad[6] == pytest.approx(np.arctan2(-6.0, 3.0))  # yaw along v
     np.testing.assert_allclose(quad[7:10], [3.0, -6.0, 1.5])  # a, m/s^2
+    np.testing.assert_allclose(quad[10:12], world.position[0, 2, 1:3])  # p_y, p_z (our deviation)
+
+
+def test_paper_quad_observation_has_no_position():
+    world = world_with(FAR, [0.5] * 6, WorldConfig(observe_position=False))
+    world.step(np.tile([0.2, -0.4, 0.1], (1, 5, 1)))
+    assert world.quad_observation().shape == (1, 5, 10)
+    np.testing.assert_allclose(world.quad_observation()[0, 2, 7:10], [3.0, -6.0, 1.5])
 
 
 def test_obstacle_observation_slots():
@@ -61,8 +71,10 @@ def test_swarm_observation_slots():
     np.testing.assert_allclose(swarm, pos[[0, 2, 3, 4]] - pos[1])
 
 
-@pytest.mark.parametrize("kind, dim", [("teacher", 40), ("student", 214)])
-def test_observation_sizes(config, forests, kind, dim):
+@pytest.mark.parametrize("kind, observe_position, dim", [
+    ("teacher", True, 42), ("student", True, 216), ("teacher", False, 40), ("student", False, 214)])
+def test_observation_sizes(config, forests, kind, observe_position, dim):
+    config = dataclasses.replace(config, observe_position=observe_position)
     world = SwarmWorld(config, forests, 2, seed=0)
     obs = world.observation(kind)
     assert obs.shape == (2, 5, dim) and obs.dtype == np.float32
@@ -73,7 +85,7 @@ def test_student_observation_holds_depth_features(config, forests):
     world = SwarmWorld(config, forests, 1, seed=0)
     world.step(np.tile([0.5, 0.3, 0.0], (1, 5, 1)))
     feats = depth_features(world.position[0], world.yaw[0], world.centers[0], world.radii[0])
-    np.testing.assert_allclose(world.student_observation()[0, :, 22:], feats.reshape(5, -1),
+    np.testing.assert_allclose(world.student_observation()[0, :, 24:], feats.reshape(5, -1),
                                atol=1e-6)
 
 

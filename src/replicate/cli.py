@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import hashlib
 import json
 import sys
@@ -41,9 +42,8 @@ def _worlds(params: Params, speed: float):
     from replicate.world.config import WorldConfig
 
     f = params.forests
-    train = WorldConfig(speed=speed, length=f.train_length, density=f.density)
-    evaluation = WorldConfig(speed=speed, length=f.eval_length, density=f.density)
-    return train, evaluation
+    common = {"speed": speed, "density": f.density, "control_steps": params.control_steps}
+    return WorldConfig(length=f.train_length, **common), WorldConfig(length=f.eval_length, **common)
 
 
 def _check_speed(speed: float) -> None:
@@ -72,8 +72,8 @@ def _train_ppo_stage(args, name: str, train_fn, section) -> None:
     _check_speed(args.speed)
     forests = Forests.load(paths.require(paths.forests_file("train"), "forests"))
     train_config, _ = _worlds(params, args.speed)
-    fingerprint = _fingerprint(name, args.speed, params.seed, vars(section(params)),
-                               vars(params.forests))
+    fingerprint = _fingerprint(name, args.speed, params.seed, params.control_steps,
+                               vars(section(params)), vars(params.forests))
     policy, curve, record = train_fn(params, train_config, forests,
                                      paths.checkpoint_dir(name, args.speed), fingerprint)
     paths.write_csv(paths.curve_file(name, args.speed), curve)
@@ -142,10 +142,11 @@ def cmd_evaluate(args) -> None:
     set_threads(args.threads)
     if args.forests:
         forests = Forests.load(paths.require(Path(args.forests), "forests"))
-        config = WorldConfig(speed=speed, length=forests.length)
+        config = WorldConfig(speed=speed, length=forests.length, **policy.interface)
     else:
         config = WorldConfig(speed=speed, length=args.length,
-                             density=args.density if args.density is not None else 0.04)
+                             density=args.density if args.density is not None else 0.04,
+                             **policy.interface)
         n = min(args.episodes, 100)
         forests = generate_forests(config, n, args.seed, Stream.EVALUATION)
     result = evaluate_policy(policy, config, forests, args.episodes, seed=args.seed,
@@ -180,6 +181,7 @@ def cmd_density(args) -> None:
         config = WorldConfig(speed=v, length=params.forests.eval_length, density=density)
         forests = generate_forests(config, params.density.episodes, params.seed, Stream.EVALUATION)
         for kind, policy in policies.items():
+            config = dataclasses.replace(config, **policy.interface)
             m = evaluate_policy(policy, config, forests, params.density.episodes,
                                 seed=params.seed, progress=False).metrics()
             rows.append({"kind": kind, "density": density, **m})

@@ -200,6 +200,8 @@ class Params:
     """target speeds, m/s"""
     threads: int = 2
     """torch threads"""
+    control_steps: int = 5
+    """physics steps (dt = 0.02 s) each policy action is held for: a 10 Hz policy"""
     forests: ForestParams = field(default_factory=ForestParams)
     teacher: TeacherParams = field(default_factory=TeacherParams)
     student_pretrain: PretrainParams = field(default_factory=PretrainParams)
@@ -218,6 +220,7 @@ class _TopLevel(Section):
     beta: float = spec(0.99, 0, 1)
     speeds: list[float] = spec([3.0, 5.0, 7.0], 0, open_low=True)
     threads: int = spec(2, 1, 256)
+    control_steps: int = spec(5, 1, 50)
 
 
 def load_params(path: str | Path = "params.yaml") -> Params:
@@ -236,4 +239,5 @@ def load_params(path: str | Path = "params.yaml") -> Params:
     sections = {name: cls.from_dict(data.get(name), name) for name, cls in SECTIONS.items()}
     return Params(seed=int(top_level.seed), beta=float(top_level.beta),
                   speeds=[float(s) for s in top_level.speeds], threads=int(top_level.threads),
+                  control_steps=int(top_level.control_steps),
                   **sections)

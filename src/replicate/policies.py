@@ -73,6 +73,20 @@ class Policy:
     def speed(self) -> float:
         return float(self.meta["speed"])
 
+    @property
+    def interface(self) -> dict:
+        """The world settings the policy was trained under and must fly with (WorldConfig
+        fields): its control rate and whether its o_quad holds the position."""
+        return {"control_steps": int(self.meta.get("control_steps", 1)),
+                "observe_position": bool(self.meta.get("observe_position", True))}
+
+    def check_world(self, config) -> None:
+        """Raise ``ValueError`` unless ``config`` matches :attr:`interface`."""
+        for key, value in self.interface.items():
+            if getattr(config, key) != value:
+                raise ValueError(f"this {self.kind} policy was trained with {key}={value}, "
+                                 f"the world has {key}={getattr(config, key)}")
+
     @torch.no_grad()
     def act(self, obs: np.ndarray) -> np.ndarray:
         """Actions in [-1, 1]^3 for a batch of raw observations.

@@ -72,7 +72,7 @@ def parallel_env(speed: float = 3.0, observation: str = "teacher", length: float
     """A swarm of five in fresh forests, as a PettingZoo parallel environment.
 
     :param speed: target forward speed, m/s
-    :param observation: 'teacher' (40 values) or 'student' (214 values)
+    :param observation: 'teacher' (42 values) or 'student' (216 values)
     :param length: map length, m (45 for the paper's evaluation, 80 for training)
     :param n_forests: forests to draw from at every reset
     :param seed: forest seed

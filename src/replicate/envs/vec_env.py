@@ -10,7 +10,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices
 
 from replicate.world.config import WorldConfig
 from replicate.world.forest import Forests
-from replicate.world.swarm import TEACHER_OBS_DIM, Outcome, SwarmWorld, student_obs_dim
+from replicate.world.swarm import Outcome, SwarmWorld, student_obs_dim, teacher_obs_dim
 
 OBSERVATION_KINDS = ("teacher", "student")
 
@@ -22,9 +22,9 @@ def check_observation_kind(observation: str) -> None:
 
 
 def observation_space(config: WorldConfig, observation: str) -> gym.spaces.Box:
-    """The Box of one drone's teacher (40) or student (214) observation."""
+    """The Box of one drone's teacher (42) or student (216) observation."""
     check_observation_kind(observation)
-    dim = TEACHER_OBS_DIM if observation == "teacher" else student_obs_dim(config)
+    dim = teacher_obs_dim(config) if observation == "teacher" else student_obs_dim(config)
     return gym.spaces.Box(-np.inf, np.inf, (dim,), np.float32)
 
 
@@ -47,7 +47,7 @@ class SwarmVecEnv(VecEnv):
         :param config: the world
         :param forests: the training forests to draw from
         :param n_envs: number of swarms (forests) stepped together
-        :param observation: 'teacher' (privileged, 40) or 'student' (vision, 214)
+        :param observation: 'teacher' (privileged, 42) or 'student' (vision, 216)
         :param seed: seed of the resets
         """
         check_observation_kind(observation)

@@ -74,6 +74,7 @@ def evaluate_policy(policy: Policy, config: WorldConfig, forests: Forests, episo
     :param progress: show a progress bar
     :return: outcomes, v_x samples, trajectories
     """
+    policy.check_world(config)
     world = SwarmWorld(config, forests, episodes, seed=seed, respawn=False)
     world.reset(forest_index=np.arange(episodes) % len(forests))
     outcome = np.zeros((episodes, config.n_drones), dtype=np.int64)

@@ -26,7 +26,7 @@ class DaggerData:
     """The aggregated dataset D: raw student observations and the teacher's actions."""
 
     obs: np.ndarray
-    """(capacity, 214) float32"""
+    """(capacity, student observation) float32"""
     labels: np.ndarray
     """(capacity, 3) float32"""
     size: int = 0
@@ -44,7 +44,7 @@ def collect(world: SwarmWorld, teacher: Policy, student: Policy, weight: float, 
     Every drone yields ``horizon`` samples: a drone that crashes starts again at the line.
 
     :param weight: beta^i
-    :return: student observations (T * E * N, 214) and teacher actions (T * E * N, 3)
+    :return: student observations (T * E * N, 216) and teacher actions (T * E * N, 3)
     """
     world.reset()
     obs, labels = [], []
@@ -99,6 +99,8 @@ def run_dagger(teacher: Policy, student: Policy, params: DaggerParams, beta: flo
     :param fingerprint: identifies the settings
     :return: best student, curve rows, record
     """
+    teacher.check_world(config)
+    student.check_world(config)
     world = SwarmWorld(config, train_forests, params.n_envs, seed=seed, respawn=True)
     per_iteration = params.horizon * params.n_envs * config.n_drones
     capacity = params.iterations * per_iteration

@@ -187,8 +187,9 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
     record = {"stage": run.name, "speed": config.speed, "interactions": int(model.num_timesteps),
               "wall_time_s": round(wall_time, 1), "torch_threads": torch.get_num_threads(),
               "stop_reason": "forward flight reached" if reached else "interaction budget"}
-    meta = {"kind": run.observation, "speed": config.speed, "stage": run.name, **record,
-            **run.extra_meta}
+    meta = {"kind": run.observation, "speed": config.speed, "stage": run.name,
+            "control_steps": config.control_steps, "observe_position": config.observe_position,
+            **record, **run.extra_meta}
     return from_sb3(model, venv, meta), curve, record
 
 

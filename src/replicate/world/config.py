@@ -98,6 +98,9 @@ class WorldConfig:
     """each drone's start is offset by U[-start_jitter, start_jitter] in x and y, m"""
     dt: float = 0.02
     """time step, s (Eq. 1)"""
+    control_steps: int = 1
+    """physics steps each policy action is held for: 1 is one action per dt as in Eq. (1); the
+    pipeline uses 5 (a 10 Hz policy over 50 Hz dynamics), our deviation (README)"""
     max_acceleration: float = 15.0
     """per-axis acceleration limit, m/s^2; actions in [-1, 1] are scaled by it"""
     time_limit_factor: float = 2.0
@@ -108,6 +111,10 @@ class WorldConfig:
     """obstacles farther than this are reported at [range, range]"""
     n_obstacles_observed: int = 6
     """closest cylinders in the teacher observation"""
+    observe_position: bool = True
+    """o_quad also holds the drone's lateral position and altitude (p_y, p_z), 12 values instead
+    of Sec. II-B's 10: our deviation, since the map's -1000 walls are otherwise unobservable
+    (README); False gives the paper's observation"""
     camera: CameraConfig = field(default_factory=CameraConfig)
     """the student's depth camera"""
 
@@ -130,11 +137,17 @@ class WorldConfig:
         check_range("start_z", self.start_z, 0, self.height, low_open=True, high_open=True)
         check_range("start_jitter", self.start_jitter, 0)
         check_range("dt", self.dt, 0, low_open=True)
+        check_range("control_steps", self.control_steps, 1)
         check_range("max_acceleration", self.max_acceleration, 0, low_open=True)
         check_range("time_limit_factor", self.time_limit_factor, 0, low_open=True)
         check_range("goal_margin", self.goal_margin, 0, self.length)
         check_range("sensing_range", self.sensing_range, 0, low_open=True)
         check_range("n_obstacles_observed", self.n_obstacles_observed, 1)
+
+    @property
+    def quad_obs_dim(self) -> int:
+        """Length of o_quad: [v_ref, v, psi, a] (10) and, if observed, [p_y, p_z]."""
+        return 12 if self.observe_position else 10
 
     @property
     def n_cylinders(self) -> int:

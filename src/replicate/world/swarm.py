@@ -24,14 +24,15 @@ from replicate.world.forest import Forests
 from replicate.world.proximity import query_cylinders, query_drones, sort_by_x
 from replicate.world import reward as R
 
-TEACHER_OBS_DIM = 40
-"""o_quad (10) + o_obs (18) + o_swarm (12)"""
+def teacher_obs_dim(config: WorldConfig) -> int:
+    """o_quad (12, or the paper's 10) + o_obs (3 per cylinder: 18) + o_swarm (3 (N-1): 12)."""
+    return config.quad_obs_dim + 3 * config.n_obstacles_observed + 3 * (config.n_drones - 1)
 
 
 def student_obs_dim(config: WorldConfig) -> int:
-    """o_quad (10) + o_swarm (3 (N-1)) + o_depth (pooled pixels): 214 for the paper's setup."""
+    """o_quad (12, or the paper's 10) + o_swarm (12) + o_depth (pooled pixels: 192)."""
     rows, cols = config.camera.pooled_shape
-    return 10 + 3 * (config.n_drones - 1) + rows * cols
+    return config.quad_obs_dim + 3 * (config.n_drones - 1) + rows * cols
 
 
 class Outcome(IntEnum):
@@ -167,7 +168,29 @@ class SwarmWorld:
         self._closest[1][envs] = radius
 
     def step(self, action: np.ndarray) -> StepResult:
-        """Advance every swarm by one time step.
+        """Hold one policy decision for ``config.control_steps`` time steps.
+
+        Rewards add up over the held steps; a drone whose episode ends inside them keeps that
+        outcome and moves no more until the caller respawns it.
+
+        :param action: (E, N, 3) policy outputs in [-1, 1] (clipped), ignored for removed drones
+        :return: rewards, outcomes and episode ends per drone
+        """
+        total = self.physics_step(action)
+        for _ in range(self.config.control_steps - 1):
+            if not self.alive.any():
+                break
+            result = self.physics_step(action)
+            total.reward += result.reward
+            # A drone ends at most once, so a non-FLYING outcome is always its first.
+            total.outcome = np.where(result.outcome != Outcome.FLYING, result.outcome,
+                                     total.outcome)
+            total.terminated |= result.terminated
+            total.truncated |= result.truncated
+        return total
+
+    def physics_step(self, action: np.ndarray) -> StepResult:
+        """Advance every swarm by one time step dt (Eq. 1).
 
         :param action: (E, N, 3) policy outputs in [-1, 1] (clipped), ignored for removed drones
         :return: rewards, outcomes and episode ends per drone
@@ -216,13 +239,15 @@ class SwarmWorld:
     # ----- observations (Sec. II-B, II-C); ``envs`` selects swarms (an index array or slice) -----
 
     def quad_observation(self, envs=slice(None)) -> np.ndarray:
-        """o_quad = [v_ref, v, psi, a]: (E, N, 10)."""
+        """o_quad = [v_ref, v, psi, a] and, if the config observes it, [p_y, p_z]: (E, N, 12)."""
         velocity = self.velocity[envs]
-        out = np.empty(velocity.shape[:2] + (10,))
+        out = np.empty(velocity.shape[:2] + (self.config.quad_obs_dim,))
         out[..., 0:3] = self.reference
         out[..., 3:6] = velocity
         out[..., 6] = self.yaw[envs]
         out[..., 7:10] = self.acceleration[envs]
+        if self.config.observe_position:
+            out[..., 10:12] = self.position[envs][..., 1:3]
         return out
 
     def swarm_observation(self, envs=slice(None)) -> np.ndarray:
@@ -251,12 +276,12 @@ class SwarmWorld:
         return feats.reshape(len(position), self.n_drones, -1)
 
     def teacher_observation(self, envs=slice(None)) -> np.ndarray:
-        """[o_quad, o_obs, o_swarm]: (E, N, 40) float32."""
+        """[o_quad, o_obs, o_swarm]: (E, N, 42) float32 (40 with the paper's o_quad)."""
         return self._stack([self.quad_observation(envs), self.obstacle_observation(envs),
                             self.swarm_observation(envs)])
 
     def student_observation(self, envs=slice(None)) -> np.ndarray:
-        """[o_quad, o_swarm, o_depth]: (E, N, 214) float32."""
+        """[o_quad, o_swarm, o_depth]: (E, N, 216) float32 (214 with the paper's o_quad)."""
         return self._stack([self.quad_observation(envs), self.swarm_observation(envs),
                             self.depth_observation(envs)])
 
