@@ -235,3 +235,33 @@ def test_density_fraction_thins_the_forest(config, forests):
     world.density_fraction = 1.0
     world.reset()
     assert (world.centers[..., 0] > 0).sum() > 3 * 55
+
+
+def test_one_decision_holds_the_action_for_control_steps():
+    config = WorldConfig()
+    forests = generate_forests(config, 2, 0, Stream.TRAIN)
+    per_dt = SwarmWorld(config, forests, 3, seed=1)
+    held = SwarmWorld(dataclasses.replace(config, control_steps=5), forests, 3, seed=1)
+    action = np.random.default_rng(0).uniform(-1, 1, (3, 5, 3))
+    reward = sum(per_dt.step(action).reward for _ in range(5))
+    np.testing.assert_allclose(held.step(action).reward, reward)
+    np.testing.assert_array_equal(held.position, per_dt.position)
+
+
+def test_a_drone_ending_inside_a_decision_keeps_its_outcome_and_stops():
+    def scene(control_steps):
+        config = WorldConfig(jitter=0.0, control_steps=control_steps)
+        world = world_with([[11.5, 0.0]] + FAR[:5], [1.0] + [0.5] * 5, config)
+        place(world, [[9.5, 0.0, 5.0], [1, -4, 5], [1, -8, 5], [1, 4, 5], [1, 8, 5]],
+              [[15.0, 0, 0]] + [[0, 0, 0]] * 4)
+        return world
+
+    per_dt, held = scene(1), scene(5)
+    # At 15 m/s the drone meets the cylinder's surface (x = 10.5 - 0.25) in its 3rd step.
+    rewards = [per_dt.step(np.zeros((1, 5, 3))).reward[0, 0] for _ in range(3)]
+    assert not per_dt.alive[0, 0]
+    result = held.step(np.zeros((1, 5, 3)))
+    assert result.outcome[0, 0] == Outcome.CYLINDER and result.terminated[0, 0]
+    assert result.reward[0, 0] == pytest.approx(sum(rewards))  # nothing after the crash
+    np.testing.assert_array_equal(held.position[0, 0], per_dt.position[0, 0])
+    assert (result.outcome[0, 1:] == Outcome.FLYING).all()

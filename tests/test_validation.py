@@ -51,3 +51,17 @@ def test_threads_hold_for_torch_after_a_numba_kernel():
     set_threads(1)
     replicate.depth_features(np.array([[0, 0, 5.0]]), [0.0], np.array([[5.0, 0.0]]), [1.0])
     assert torch.get_num_threads() == 1
+
+
+def test_a_policy_refuses_a_world_it_was_not_trained_for():
+    import torch.nn as nn
+
+    from replicate.policies import Normalization, Policy
+    from replicate.world.config import WorldConfig
+
+    policy = Policy(nn.Sequential(nn.Linear(42, 3)), Normalization(np.zeros(42), np.ones(42)),
+                    {"kind": "teacher", "speed": 3.0, "control_steps": 5,
+                     "observe_position": True})
+    policy.check_world(WorldConfig(control_steps=5))
+    with pytest.raises(ValueError, match="control_steps=5"):
+        policy.check_world(WorldConfig(control_steps=1))
