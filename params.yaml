@@ -41,6 +41,7 @@ student_pretrain:
   learning_rate: 0.0003
   net_arch: [2048, 2048]   # Sec. II-C
   value_arch: [512, 512]
+  log_std_init: -1.5       # as the teacher's
   forward_fraction: 0.8
   checkpoint_every: 5
 

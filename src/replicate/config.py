@@ -140,6 +140,8 @@ class PretrainParams(Section):
     """student policy MLP (Sec. II-C)"""
     value_arch: list[int] = spec([512, 512], 1)
     """value MLP, used only during pre-training"""
+    log_std_init: float = spec(0.0, -5, 2)
+    """initial log std of the Gaussian policy (SB3's default 0)"""
     forward_fraction: float = spec(0.8, 0, 1, open_low=True)
     """stop once the mean v_x over a rollout reaches this fraction of v_ref"""
     checkpoint_every: int = spec(5, 1)

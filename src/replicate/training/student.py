@@ -21,7 +21,7 @@ def pretrain_run(params: Params, speed: float) -> PPORun:
         n_envs=s.n_envs, n_steps=s.n_steps, batch_size=s.batch_size, n_epochs=s.n_epochs,
         learning_rate=s.learning_rate, net_arch=s.net_arch, value_arch=s.value_arch,
         checkpoint_every=s.checkpoint_every, seed=params.seed + 1,
-        stop_mean_vx=s.forward_fraction * speed)
+        stop_mean_vx=s.forward_fraction * speed, log_std_init=s.log_std_init)
 
 
 def pretrain_student(params: Params, config: WorldConfig, forests: Forests, checkpoint,
