@@ -33,7 +33,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   checkpoint_every: 5
 
 student_pretrain:
-  max_timesteps: 1000000   # Sec. III: about 1 M
+  max_timesteps: 250000    # Sec. III: about 1 M; 250 k here to fit 2 h per speed (README)
   n_envs: 50
   n_steps: 100
   batch_size: 5000

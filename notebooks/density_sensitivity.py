@@ -19,15 +19,16 @@
 import json
 
 import matplotlib.pyplot as plt
-import yaml
 
-from replicate.plotting import repo_root, save
+from replicate.plotting import repo_root, save, speeds_with
 
 root = repo_root()
-speeds = yaml.safe_load((root / "params.yaml").read_text())["speeds"]
+speeds = speeds_with("reports/density/{v:g}ms.json")
 
 # %%
-fig, axes = plt.subplots(1, len(speeds), figsize=(4.5 * len(speeds), 3.8), sharey=True)
+fig, axes = plt.subplots(1, len(speeds), figsize=(4.5 * len(speeds), 3.8), sharey=True,
+                         squeeze=False)
+axes = axes[0]
 for ax, v in zip(axes, speeds):
     rows = json.loads((root / "reports" / "density" / f"{v:g}ms.json").read_text())["results"]
     for kind, colour in [("teacher", "tab:blue"), ("student", "tab:orange")]:

@@ -17,9 +17,10 @@
 import matplotlib.pyplot as plt
 import yaml
 
-from replicate.plotting import draw_forest, draw_paths, flown, load_trajectories, repo_root, save
+from replicate.plotting import (draw_forest, draw_paths, flown, load_trajectories, repo_root, save,
+                                speeds_with)
 
-speeds = yaml.safe_load((repo_root() / "params.yaml").read_text())["speeds"]
+speeds = speeds_with("data/trajectories/student_{v:g}ms.npz")
 length = yaml.safe_load((repo_root() / "params.yaml").read_text())["forests"]["eval_length"]
 
 # %%

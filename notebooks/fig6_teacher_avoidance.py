@@ -17,10 +17,10 @@
 import matplotlib.pyplot as plt
 import yaml
 
-from replicate.plotting import draw_forest, draw_paths, load_trajectories, repo_root, save
+from replicate.plotting import draw_forest, draw_paths, load_trajectories, repo_root, save, speeds_with
 
 params = yaml.safe_load((repo_root() / "params.yaml").read_text())
-speed = max(params["speeds"])
+speed = max(speeds_with("data/trajectories/teacher_{v:g}ms.npz"))  # the paper's: 7 m/s
 length = params["forests"]["eval_length"]
 traj = load_trajectories("teacher", speed)
 

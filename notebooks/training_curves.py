@@ -16,12 +16,11 @@
 # %%
 import matplotlib.pyplot as plt
 import pandas as pd
-import yaml
 
-from replicate.plotting import repo_root, save
+from replicate.plotting import repo_root, save, speeds_with
 
 root = repo_root()
-speeds = yaml.safe_load((root / "params.yaml").read_text())["speeds"]
+speeds = speeds_with("reports/curves/teacher_{v:g}ms.csv")
 curve = lambda stage, v: pd.read_csv(root / "reports" / "curves" / f"{stage}_{v:g}ms.csv")
 
 # %%
@@ -30,6 +29,8 @@ for v in speeds:
     teacher = curve("teacher", v)
     axes[0, 0].plot(teacher["interactions"], teacher["success_rate"], label=f"{v:g} m/s")
     axes[0, 1].plot(teacher["interactions"], teacher["mean_vx"], label=f"{v:g} m/s")
+    if not (root / "reports" / "curves" / f"dagger_{v:g}ms.csv").exists():
+        continue
     pre = curve("student_pretrain", v)
     axes[1, 0].plot(pre["interactions"], pre["mean_vx"], label=f"{v:g} m/s")
     dagger = curve("dagger", v).dropna(subset=["validation_success_rate"])

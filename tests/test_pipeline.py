@@ -1,6 +1,7 @@
 """The DVC pipeline: the tiny configuration end to end, stage order, ablations, bad input, resume."""
 
 import json
+import shutil
 import signal
 import subprocess
 import time
@@ -86,6 +87,7 @@ def test_dry_run_lists_the_stages_in_order(tmp_path):
 
 def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
     dest = git_copy(tmp_path)
+    shutil.rmtree(dest / "data", ignore_errors=True)  # a clone whose outputs were deleted
     done = run(["replicate", "teacher", "--speed", "5"], dest, check=False)
     assert done.returncode != 0 and "run `dvc repro forests` first" in done.stderr
     run(["replicate", "forests"], dest)

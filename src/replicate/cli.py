@@ -194,10 +194,9 @@ def cmd_table2(args) -> None:
     from replicate.evaluation.table2 import table_rows, to_csv, to_markdown
 
     params = _params(args)
-    for v in params.speeds:
-        for kind in ("teacher", "student"):
-            paths.require(paths.eval_file(kind, v), f"evaluate@{v:g}")
     rows = table_rows(params.speeds)
+    if not any(r["evaluated"] for r in rows):
+        paths.require(paths.eval_file("teacher", params.speeds[0]), f"evaluate@{params.speeds[0]:g}")
     header = ("# Table II: state-based teacher and vision-based student, 5-drone swarms, "
               f"{params.evaluate.episodes} unseen {params.forests.eval_length:g} m forests\n\n")
     paths.write_text(paths.REPORTS / "table2.md", header + to_markdown(rows))

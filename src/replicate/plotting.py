@@ -25,6 +25,23 @@ def save(fig, name: str) -> Path:
     return out
 
 
+def speeds_with(pattern: str) -> list[float]:
+    """The speeds of params.yaml whose file ``pattern.format(v=...)`` exists: the notebooks
+    draw the speeds trained so far.
+
+    :param pattern: a path under the repository root, e.g. 'data/trajectories/student_{v:g}ms.npz'
+    :return: those speeds, in params.yaml's order
+    """
+    import yaml
+
+    root = repo_root()
+    speeds = yaml.safe_load((root / "params.yaml").read_text())["speeds"]
+    found = [float(v) for v in speeds if (root / pattern.format(v=float(v))).exists()]
+    if not found:
+        raise FileNotFoundError(f"no {pattern} for any speed in params.yaml: run `dvc repro`")
+    return found
+
+
 def load_trajectories(kind: str, speed: float) -> dict:
     """The trajectories the evaluate stage kept for ``kind`` at ``speed``."""
     path = repo_root() / "data" / "trajectories" / f"{kind}_{speed:g}ms.npz"

@@ -18,7 +18,8 @@ NAMES = {"student": "Vision-based (student)", "teacher": "State-based (teacher)"
 
 
 def table_rows(speeds: list[float], root: Path = Path(".")) -> list[dict]:
-    """One row per (speed, policy), ours and the paper's.
+    """One row per (speed, policy), ours and the paper's; a speed not evaluated yet gets the
+    paper's numbers only, with ``evaluated`` False.
 
     :param speeds: target speeds
     :param root: repository root holding reports/eval
@@ -27,11 +28,19 @@ def table_rows(speeds: list[float], root: Path = Path(".")) -> list[dict]:
     rows = []
     for speed in speeds:
         for kind in ("student", "teacher"):
-            m = json.loads((root / eval_file(kind, speed)).read_text())
             paper = PAPER.get((speed, kind))
+            path = root / eval_file(kind, speed)
+            if not path.exists():
+                rows.append({"target_vx": speed, "policy": NAMES[kind], "evaluated": False,
+                             "paper_mean_vx": paper[0] if paper else None,
+                             "paper_std_vx": paper[1] if paper else None,
+                             "paper_success_rate": paper[2] if paper else None,
+                             "paper_max_vx": paper[3] if paper else None})
+                continue
+            m = json.loads(path.read_text())
             f = m["failures"]
             rows.append({
-                "target_vx": speed, "policy": NAMES[kind],
+                "target_vx": speed, "policy": NAMES[kind], "evaluated": True,
                 "mean_vx": m["mean_vx"], "std_vx": m["std_vx"],
                 "paper_mean_vx": paper[0] if paper else None,
                 "paper_std_vx": paper[1] if paper else None,
@@ -59,6 +68,12 @@ def to_markdown(rows: list[dict]) -> str:
     for r in rows:
         paper_mean = (None if r["paper_mean_vx"] is None
                       else f"{r['paper_mean_vx']:.2f} ± {r['paper_std_vx']:.2f}")
+        if not r["evaluated"]:
+            lines.append(
+                f"| {r['target_vx']:g} m/s | {r['policy']} | not trained yet | {paper_mean or '–'} "
+                f"| – | {_num(r['paper_success_rate'], '.1f')} | – "
+                f"| {_num(r['paper_max_vx'], '.2f')} | – |")
+            continue
         lines.append(
             f"| {r['target_vx']:g} m/s | {r['policy']} | {r['mean_vx']:.2f} ± {r['std_vx']:.2f} "
             f"| {paper_mean or '–'} | {r['success_rate']:.1f} "
@@ -71,7 +86,8 @@ def to_markdown(rows: list[dict]) -> str:
 
 def to_csv(rows: list[dict]) -> str:
     out = io.StringIO()
-    writer = csv.DictWriter(out, fieldnames=list(rows[0]))
+    fields = max((list(r) for r in rows), key=len)  # an evaluated row has every column
+    writer = csv.DictWriter(out, fieldnames=fields)
     writer.writeheader()
     writer.writerows(rows)
     return out.getvalue()
