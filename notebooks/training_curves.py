@@ -27,7 +27,12 @@ curve = lambda stage, v: pd.read_csv(root / "reports" / "curves" / f"{stage}_{v:
 fig, axes = plt.subplots(2, 2, figsize=(12, 8))
 for v in speeds:
     teacher = curve("teacher", v)
-    axes[0, 0].plot(teacher["interactions"], teacher["success_rate"], label=f"{v:g} m/s")
+    # One rollout's ended episodes swing with the swarms' shared time limit, so pool 20 of them.
+    pooled = ((teacher["success_rate"] * teacher["episodes"]).rolling(20, min_periods=1).sum()
+              / teacher["episodes"].rolling(20, min_periods=1).sum())
+    axes[0, 0].plot(teacher["interactions"], pooled, label=f"{v:g} m/s")
+    axes[0, 0].plot(teacher["interactions"], teacher["density_fraction"], ":", color="0.5",
+                    label="share of cylinders (curriculum)" if v == speeds[0] else None)
     axes[0, 1].plot(teacher["interactions"], teacher["mean_vx"], label=f"{v:g} m/s")
     if not (root / "reports" / "curves" / f"dagger_{v:g}ms.csv").exists():
         continue
@@ -36,7 +41,7 @@ for v in speeds:
     dagger = curve("dagger", v).dropna(subset=["validation_success_rate"])
     axes[1, 1].plot(dagger["interactions"], dagger["validation_success_rate"], "o-",
                     label=f"{v:g} m/s")
-titles = [("teacher: success rate", "success rate"), ("teacher: mean v_x", "v_x [m/s]"),
+titles = [("teacher: success rate (training episodes, 20 rollouts pooled)", "success rate"), ("teacher: mean v_x", "v_x [m/s]"),
           ("student pre-training: mean v_x", "v_x [m/s]"),
           ("DAgger: validation success rate", "success rate")]
 for ax, (title, ylabel) in zip(axes.flat, titles):
