@@ -17,7 +17,9 @@ SPEEDS = [3, 5, 7]
 
 
 def git_copy(dest: Path, params: dict | None = None) -> Path:
+    """A git repository holding this one's files without the committed pipeline outputs."""
     copy_repository(ROOT, dest)
+    shutil.rmtree(dest / "data", ignore_errors=True)
     text = (ROOT / "params-tiny.yaml").read_text() if params is None else yaml.safe_dump(params)
     (dest / "params.yaml").write_text(text)
     env = environment()
@@ -87,7 +89,6 @@ def test_dry_run_lists_the_stages_in_order(tmp_path):
 
 def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
     dest = git_copy(tmp_path)
-    shutil.rmtree(dest / "data", ignore_errors=True)  # a clone whose outputs were deleted
     done = run(["replicate", "teacher", "--speed", "5"], dest, check=False)
     assert done.returncode != 0 and "run `dvc repro forests` first" in done.stderr
     run(["replicate", "forests"], dest)
