@@ -20,17 +20,18 @@ import json
 
 import matplotlib.pyplot as plt
 
+from replicate.paths import density_file
 from replicate.plotting import repo_root, save, speeds_with
 
 root = repo_root()
-speeds = speeds_with("reports/density/{v:g}ms.json")
+speeds = speeds_with(density_file)
 
 # %%
 fig, axes = plt.subplots(1, len(speeds), figsize=(4.5 * len(speeds), 3.8), sharey=True,
                          squeeze=False)
 axes = axes[0]
 for ax, v in zip(axes, speeds):
-    rows = json.loads((root / "reports" / "density" / f"{v:g}ms.json").read_text())["results"]
+    rows = json.loads((root / density_file(v)).read_text())["results"]
     for kind, colour in [("teacher", "tab:blue"), ("student", "tab:orange")]:
         r = sorted((x for x in rows if x["kind"] == kind), key=lambda x: x["density"])
         d = [x["density"] for x in r]

@@ -18,9 +18,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from replicate import Forests, SwarmWorld, WorldConfig
+from replicate.paths import forests_file
 from replicate.plotting import draw_forest, repo_root, save
 
-forests = Forests.load(repo_root() / "data/forests/train.npz")
+forests = Forests.load(repo_root() / forests_file("train"))
 config = WorldConfig(length=forests.length)
 world = SwarmWorld(config, forests, 1, seed=0)  # draws a configuration and jitters it
 

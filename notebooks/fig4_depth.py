@@ -18,9 +18,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from replicate import Forests, depth_features, minpool_depth, render_depth
+from replicate.paths import forests_file
 from replicate.plotting import repo_root, save
 
-forests = Forests.load(repo_root() / "data/forests/train.npz")
+forests = Forests.load(repo_root() / forests_file("train"))
 centers, radii = forests.centers[0], forests.radii[0]
 yaw = 0.0
 

@@ -17,10 +17,11 @@
 import matplotlib.pyplot as plt
 import yaml
 
+from replicate.paths import trajectory_file
 from replicate.plotting import (draw_forest, draw_paths, flown, load_trajectories, repo_root, save,
                                 speeds_with)
 
-speeds = speeds_with("data/trajectories/student_{v:g}ms.npz")
+speeds = speeds_with(trajectory_file, "student")
 length = yaml.safe_load((repo_root() / "params.yaml").read_text())["forests"]["eval_length"]
 
 # %%

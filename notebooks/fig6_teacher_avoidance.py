@@ -17,10 +17,11 @@
 import matplotlib.pyplot as plt
 import yaml
 
+from replicate.paths import trajectory_file
 from replicate.plotting import draw_forest, draw_paths, load_trajectories, repo_root, save, speeds_with
 
 params = yaml.safe_load((repo_root() / "params.yaml").read_text())
-speed = max(speeds_with("data/trajectories/teacher_{v:g}ms.npz"))  # the paper's: 7 m/s
+speed = max(speeds_with(trajectory_file, "teacher"))  # the paper's: 7 m/s
 length = params["forests"]["eval_length"]
 traj = load_trajectories("teacher", speed)
 

@@ -18,10 +18,11 @@ import matplotlib.pyplot as plt
 import numpy as np
 import yaml
 
+from replicate.paths import trajectory_file
 from replicate.plotting import draw_forest, draw_paths, load_trajectories, repo_root, save, speeds_with
 
 params = yaml.safe_load((repo_root() / "params.yaml").read_text())
-speed = min(speeds_with("data/trajectories/student_{v:g}ms.npz"))  # the paper's: 3 m/s
+speed = min(speeds_with(trajectory_file, "student"))  # the paper's: 3 m/s
 length = params["forests"]["eval_length"]
 teacher, student = load_trajectories("teacher", speed), load_trajectories("student", speed)
 assert np.allclose(teacher["centers"][0], student["centers"][0])  # the same forest

@@ -17,11 +17,12 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from replicate.paths import curve_file
 from replicate.plotting import repo_root, save, speeds_with
 
 root = repo_root()
-speeds = speeds_with("reports/curves/teacher_{v:g}ms.csv")
-curve = lambda stage, v: pd.read_csv(root / "reports" / "curves" / f"{stage}_{v:g}ms.csv")
+speeds = speeds_with(curve_file, "teacher")
+curve = lambda stage, v: pd.read_csv(root / curve_file(stage, v))
 
 # %%
 fig, axes = plt.subplots(2, 2, figsize=(12, 8))

@@ -8,6 +8,7 @@ import numpy as np
 from matplotlib.collections import LineCollection
 from matplotlib.patches import Circle, Rectangle
 
+from replicate.paths import trajectory_file
 from replicate.world.swarm import Outcome
 
 
@@ -25,27 +26,27 @@ def save(fig, name: str) -> Path:
     return out
 
 
-def speeds_with(pattern: str) -> list[float]:
-    """The speeds of params.yaml whose file ``pattern.format(v=...)`` exists: the notebooks
+def speeds_with(path_of, *args) -> list[float]:
+    """The speeds of params.yaml whose file ``path_of(*args, speed)`` exists: the notebooks
     draw the speeds trained so far.
 
-    :param pattern: a path under the repository root, e.g. 'data/trajectories/student_{v:g}ms.npz'
+    :param path_of: a function of replicate.paths, e.g. ``trajectory_file``
+    :param args: its arguments before the speed, e.g. ``"student"``
     :return: those speeds, in params.yaml's order
     """
     import yaml
 
     root = repo_root()
     speeds = yaml.safe_load((root / "params.yaml").read_text())["speeds"]
-    found = [float(v) for v in speeds if (root / pattern.format(v=float(v))).exists()]
+    found = [float(v) for v in speeds if (root / path_of(*args, float(v))).exists()]
     if not found:
-        raise FileNotFoundError(f"no {pattern} for any speed in params.yaml: run `dvc repro`")
+        raise FileNotFoundError(f"no {path_of.__name__} for any speed in params.yaml: run `dvc repro`")
     return found
 
 
 def load_trajectories(kind: str, speed: float) -> dict:
     """The trajectories the evaluate stage kept for ``kind`` at ``speed``."""
-    path = repo_root() / "data" / "trajectories" / f"{kind}_{speed:g}ms.npz"
-    with np.load(path) as data:
+    with np.load(repo_root() / trajectory_file(kind, speed)) as data:
         return dict(data)
 
 

@@ -28,28 +28,24 @@ def table_rows(speeds: list[float], root: Path = Path(".")) -> list[dict]:
     rows = []
     for speed in speeds:
         for kind in ("student", "teacher"):
-            paper = PAPER.get((speed, kind))
+            paper = dict(zip(("paper_mean_vx", "paper_std_vx", "paper_success_rate", "paper_max_vx"),
+                             PAPER.get((speed, kind), (None,) * 4)))
+            row = {"target_vx": speed, "policy": NAMES[kind]}
             path = root / eval_file(kind, speed)
             if not path.exists():
-                rows.append({"target_vx": speed, "policy": NAMES[kind], "evaluated": False,
-                             "paper_mean_vx": paper[0] if paper else None,
-                             "paper_std_vx": paper[1] if paper else None,
-                             "paper_success_rate": paper[2] if paper else None,
-                             "paper_max_vx": paper[3] if paper else None})
+                rows.append({**row, "evaluated": False, **paper})
                 continue
             m = json.loads(path.read_text())
-            f = m["failures"]
             rows.append({
-                "target_vx": speed, "policy": NAMES[kind], "evaluated": True,
+                **row, "evaluated": True,
                 "mean_vx": m["mean_vx"], "std_vx": m["std_vx"],
-                "paper_mean_vx": paper[0] if paper else None,
-                "paper_std_vx": paper[1] if paper else None,
+                "paper_mean_vx": paper["paper_mean_vx"], "paper_std_vx": paper["paper_std_vx"],
                 "success_rate": 100 * m["success_rate"],
                 "success_ci95_low": 100 * m["success_ci95"][0],
                 "success_ci95_high": 100 * m["success_ci95"][1],
-                "paper_success_rate": paper[2] if paper else None,
-                "max_vx": m["max_vx"], "paper_max_vx": paper[3] if paper else None,
-                "n_drones": m["n_drones"], **{f"fail_{k}": v for k, v in f.items()},
+                "paper_success_rate": paper["paper_success_rate"],
+                "max_vx": m["max_vx"], "paper_max_vx": paper["paper_max_vx"],
+                "n_drones": m["n_drones"], **{f"fail_{k}": v for k, v in m["failures"].items()},
             })
     return rows
 
