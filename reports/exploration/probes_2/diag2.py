@@ -1,20 +1,8 @@
-import sys, numpy as np, torch, dataclasses
-from replicate.cli import set_threads
-set_threads(1)
-from stable_baselines3 import PPO
-from stable_baselines3.common.vec_env import VecNormalize, VecMonitor
-from replicate.envs.vec_env import SwarmVecEnv
-from replicate.world.config import WorldConfig
-from replicate.world.forest import generate_forests, Stream
+import sys, numpy as np, torch
+from checkpoint import load
 ck = sys.argv[1]; frac=float(sys.argv[2])
-cfg = WorldConfig(speed=3.0, control_steps=5)
-forests = generate_forests(cfg, 100, 0, Stream.TRAIN)
-env = SwarmVecEnv(cfg, forests, 20, "teacher", seed=5)
-env.world.density_fraction=frac
-venv = VecNormalize.load(ck+"/vecnormalize.pkl", VecMonitor(env)); venv.training=False
-model = PPO.load(ck+"/model.zip", env=venv, device="cpu")
+venv, model, w = load(ck, frac, control_steps=5)
 obs = venv.reset()
-w = env.world
 rows=[]; ends={}
 for t in range(600):
     raw = venv.get_original_obs()

@@ -1,21 +1,9 @@
 import sys, numpy as np, torch
-from replicate.cli import set_threads
-set_threads(1)
-from stable_baselines3 import PPO
-from stable_baselines3.common.vec_env import VecNormalize, VecMonitor
-from replicate.envs.vec_env import SwarmVecEnv
-from replicate.world.config import WorldConfig
-from replicate.world.forest import generate_forests, Stream
+from checkpoint import load
 from replicate.world.swarm import Outcome
 ck = sys.argv[1]; frac=float(sys.argv[2]); det = sys.argv[3]=="det"
-cfg = WorldConfig(speed=3.0)
-forests = generate_forests(cfg, 100, 0, Stream.TRAIN)
-env = SwarmVecEnv(cfg, forests, 20, "teacher", seed=5)
-env.world.density_fraction=frac
-venv = VecNormalize.load(ck+"/vecnormalize.pkl", VecMonitor(env)); venv.training=False
-model = PPO.load(ck+"/model.zip", env=venv, device="cpu")
+venv, model, w = load(ck, frac, control_steps=1)
 obs = venv.reset()
-w = env.world
 exits = {"x<0":0,"x>L":0,"y":0,"z<0":0,"z>H":0}; other={}
 vxs=[]; zs=[]
 for t in range(2000):
