@@ -77,6 +77,8 @@ stages:
       - data/forests/validation.npz
       - data/models/teacher_${item.speed}ms
       - data/models/student_pretrain_${item.speed}ms
+      - src/replicate/world
+      - src/replicate/policies.py
       - src/replicate/training/dagger.py
       - src/replicate/evaluation/evaluate.py
     params:
@@ -116,6 +118,8 @@ stages:
       - data/forests/evaluation.npz
       - data/models/teacher_${item.speed}ms
       - data/models/student_${item.speed}ms
+      - src/replicate/world
+      - src/replicate/policies.py
       - src/replicate/evaluation/evaluate.py
     params:
       - seed
@@ -138,8 +142,9 @@ stages:
     deps:
       - data/models/teacher_${item.speed}ms
       - data/models/student_${item.speed}ms
-      - src/replicate/evaluation/evaluate.py
       - src/replicate/world
+      - src/replicate/policies.py
+      - src/replicate/evaluation/evaluate.py
     params:
       - seed
       - forests.eval_length

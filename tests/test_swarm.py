@@ -68,7 +68,23 @@ def test_swarm_observation_slots():
     pos = np.array([[1, 0, 5], [2, 1, 4], [3, -1, 6], [4, 2, 5], [5, 3, 3]], float)
     place(world, pos)
     swarm = world.swarm_observation()[0, 1].reshape(4, 3)
-    np.testing.assert_allclose(swarm, pos[[0, 2, 3, 4]] - pos[1])
+    # Nearest first: squared distances from drone 1 are 3, 9, 6 and 14 (index order 0, 2, 3, 4).
+    np.testing.assert_allclose(swarm, pos[[0, 3, 2, 4]] - pos[1])
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.tuples(*[st.floats(-20, 20)] * 3), min_size=5, max_size=5, unique=True))
+def test_swarm_observation_is_the_others_nearest_first(points):
+    world = world_with(FAR, [0.5] * 6)
+    pos = np.array(points, float) + [40.0, 0.0, 6.0]
+    place(world, pos)
+    swarm = world.swarm_observation()[0].reshape(5, 4, 3)
+    for i in range(5):
+        others = np.delete(pos, i, axis=0) - pos[i]
+        np.testing.assert_allclose(np.sort(np.linalg.norm(swarm[i], axis=1)),
+                                   np.linalg.norm(swarm[i], axis=1))  # sorted by distance
+        expected = sorted(map(tuple, others))
+        np.testing.assert_allclose(sorted(map(tuple, swarm[i])), expected)  # the other four
 
 
 @pytest.mark.parametrize("kind, observe_position, dim", [

@@ -251,9 +251,14 @@ class SwarmWorld:
         return out
 
     def swarm_observation(self, envs=slice(None)) -> np.ndarray:
-        """o_swarm: the other drones' positions relative to this one, world frame: (E, N, 12)."""
+        """o_swarm: the other drones' positions relative to this one, world frame, nearest first
+        (as o_obs): (E, N, 12)."""
         position = self.position[envs]
         rel = position[:, self.others] - position[:, :, None]
+        # Nearest first gives each input slot a fixed meaning (the closest neighbour), which
+        # index order does not; measured in reports/exploration/probes_3 (58.0 -> 69.8 %).
+        order = np.argsort(np.einsum("endk,endk->end", rel, rel), axis=-1, kind="stable")
+        rel = np.take_along_axis(rel, order[..., None], axis=2)
         return rel.reshape(len(position), self.n_drones, -1)
 
     def obstacle_observation(self, envs=slice(None)) -> np.ndarray:
