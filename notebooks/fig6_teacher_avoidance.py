@@ -26,7 +26,7 @@ length = params["forests"]["eval_length"]
 traj = load_trajectories("teacher", speed)
 
 # %%
-fig, (top, side) = plt.subplots(2, 1, figsize=(12, 8))
+fig, (top, side) = plt.subplots(2, 1, figsize=(12, 8), layout="constrained")
 draw_forest(top, traj["centers"][0], traj["radii"][0], length)
 lines = draw_paths(top, traj, 0, vmax=speed * 1.5)
 top.set_title(f"teacher, target v_x = {speed:g} m/s: top view")

@@ -1,0 +1,37 @@
+"""What the probes share: the evaluate stage's world for a policy, and train-then-score."""
+
+import json
+from pathlib import Path
+
+from replicate import paths
+from replicate.cli import _worlds
+from replicate.config import Params
+from replicate.evaluation.evaluate import evaluate_policy
+from replicate.policies import Policy
+from replicate.training.ppo import PPORun, train_ppo
+from replicate.world.config import WorldConfig
+from replicate.world.forest import Forests
+
+
+def evaluation_world(policy: Policy) -> tuple[WorldConfig, Forests]:
+    """The evaluate stage's world and forests for ``policy``."""
+    forests = Forests.load(paths.forests_file("evaluation"))
+    return WorldConfig(speed=policy.speed, length=forests.length, **policy.interface), forests
+
+
+def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str) -> None:
+    """Train ``run`` at ``speed`` (resumable in ``out/checkpoint``), then score it as evaluate@v.
+
+    Writes curve.csv, record.json, policy/ and eval.json to ``out``.
+    """
+    out.mkdir(parents=True, exist_ok=True)
+    train_config, eval_config = _worlds(params, speed)
+    forests = Forests.load(paths.forests_file("train"))
+    policy, curve, record = train_ppo(run, train_config, forests, out / "checkpoint", fingerprint)
+    paths.write_csv(out / "curve.csv", curve)
+    paths.write_json(out / "record.json", record)
+    policy.save(out / "policy")
+    metrics = evaluate_policy(policy, eval_config, Forests.load(paths.forests_file("evaluation")),
+                              params.evaluate.episodes, seed=params.seed, progress=False).metrics()
+    paths.write_json(out / "eval.json", metrics)
+    print(json.dumps(metrics))

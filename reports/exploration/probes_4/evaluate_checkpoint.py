@@ -1,0 +1,36 @@
+"""Score a teacher checkpoint on the evaluate@v forests and print its policy's log-std.
+
+    python reports/exploration/probes_4/evaluate_checkpoint.py 3 /tmp/probes4/anneal/checkpoint
+"""
+
+import json
+import sys
+from pathlib import Path
+
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+from replicate import paths
+from replicate.cli import _worlds, set_threads
+from replicate.config import load_params
+from replicate.envs.vec_env import SwarmVecEnv
+from replicate.evaluation.evaluate import evaluate_policy
+from replicate.policies import from_sb3
+from replicate.world.forest import Forests
+
+set_threads(1)
+speed, checkpoint = float(sys.argv[1]), Path(sys.argv[2])
+params = load_params("params.yaml")
+train_config, eval_config = _worlds(params, speed)
+state = json.loads((checkpoint / "state.json").read_text())
+env = SwarmVecEnv(train_config, Forests.load(paths.forests_file("train")), 1)
+venv = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), env)
+model = PPO.load(checkpoint / "model.zip", env=venv, device="cpu")
+policy = from_sb3(model, venv, {"kind": "teacher", "speed": speed, "stage": "probe",
+                                "control_steps": params.control_steps, "observe_position": True})
+metrics = evaluate_policy(policy, eval_config, Forests.load(paths.forests_file("evaluation")),
+                          params.evaluate.episodes, seed=params.seed, progress=False).metrics()
+print(json.dumps({"interactions": state["interactions"], "wall_time_s": round(state["wall_time_s"]),
+                  "log_std": [round(x, 2) for x in model.policy.log_std.tolist()],
+                  "success_rate": metrics["success_rate"], "mean_vx": round(metrics["mean_vx"], 2),
+                  "failures": metrics["failures"]}))
