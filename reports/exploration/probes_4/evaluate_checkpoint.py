@@ -1,6 +1,9 @@
 """Score a teacher checkpoint on the evaluate@v forests and print its policy's log-std.
 
     python reports/exploration/probes_4/evaluate_checkpoint.py 3 /tmp/probes4/anneal/checkpoint
+    python reports/exploration/probes_4/evaluate_checkpoint.py 3 /tmp/probes4/ahead_3/checkpoint ahead
+
+``ahead``: the checkpoint was trained with ``probe_ahead.py``'s o_obs, so score it with that.
 """
 
 import json
@@ -20,6 +23,9 @@ from replicate.world.forest import Forests
 
 set_threads(1)
 speed, checkpoint = float(sys.argv[1]), Path(sys.argv[2])
+if sys.argv[3:] == ["ahead"]:
+    from probe_ahead import observe_ahead
+    observe_ahead()
 params = load_params("params.yaml")
 train_config, eval_config = _worlds(params, speed)
 state = json.loads((checkpoint / "state.json").read_text())

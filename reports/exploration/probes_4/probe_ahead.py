@@ -38,9 +38,14 @@ def query_ahead(start, end, centers, radii, drone_radius, k, sensing_range):
     return hit, relative, radius, surface[..., :k]
 
 
-swarm.query_cylinders = query_ahead
+def observe_ahead() -> None:
+    """Give every SwarmWorld of this process the o_obs of cylinders ahead."""
+    swarm.query_cylinders = query_ahead
 
-speed, out = float(sys.argv[1]), Path(sys.argv[2])
-params = load_params("params.yaml")
-set_threads(1)
-train_and_score(params, teacher_run(params), speed, out, f"probe4-ahead-{speed:g}")
+
+if __name__ == "__main__":
+    observe_ahead()
+    speed, out = float(sys.argv[1]), Path(sys.argv[2])
+    params = load_params("params.yaml")
+    set_threads(1)
+    train_and_score(params, teacher_run(params), speed, out, f"probe4-ahead-{speed:g}")
