@@ -31,7 +31,12 @@ def train_and_score(params: Params, run: PPORun, speed: float, out: Path, finger
     paths.write_csv(out / "curve.csv", curve)
     paths.write_json(out / "record.json", record)
     policy.save(out / "policy")
-    metrics = evaluate_policy(policy, eval_config, Forests.load(paths.forests_file("evaluation")),
+    score(params, policy, eval_config, out / "eval.json")
+
+
+def score(params: Params, policy: Policy, config: WorldConfig, path: Path) -> None:
+    """Fly ``policy`` as evaluate@v does (its forests, episodes and seed); metrics to ``path``."""
+    metrics = evaluate_policy(policy, config, Forests.load(paths.forests_file("evaluation")),
                               params.evaluate.episodes, seed=params.seed, progress=False).metrics()
-    paths.write_json(out / "eval.json", metrics)
+    paths.write_json(path, metrics)
     print(json.dumps(metrics))

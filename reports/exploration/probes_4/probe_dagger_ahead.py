@@ -7,15 +7,14 @@ Starts from the shipped ``student_pretrain_<v>ms`` (pre-training needs no teache
 and writes ``<out>/student`` and ``<out>/student_eval.json`` (the evaluate@v forests and seed).
 """
 
-import json
 import sys
 from pathlib import Path
 
+from common import score
 from probe_ahead import observe_ahead
 from replicate import paths
 from replicate.cli import _worlds, set_threads
 from replicate.config import load_params
-from replicate.evaluation.evaluate import evaluate_policy
 from replicate.policies import load_policy
 from replicate.training.dagger import run_dagger
 from replicate.world.forest import Forests
@@ -35,7 +34,4 @@ best, curve, record = run_dagger(
 paths.write_csv(out / "dagger_curve.csv", curve)
 paths.write_json(out / "dagger_record.json", record)
 best.save(out / "student")
-metrics = evaluate_policy(best, eval_config, Forests.load(paths.forests_file("evaluation")),
-                          params.evaluate.episodes, seed=params.seed, progress=False).metrics()
-paths.write_json(out / "student_eval.json", metrics)
-print(json.dumps(metrics))
+score(params, best, eval_config, out / "student_eval.json")
