@@ -31,12 +31,17 @@ def train_and_score(params: Params, run: PPORun, speed: float, out: Path, finger
     paths.write_csv(out / "curve.csv", curve)
     paths.write_json(out / "record.json", record)
     policy.save(out / "policy")
-    score(params, policy, eval_config, out / "eval.json")
+    save_score(params, policy, eval_config, out / "eval.json")
 
 
-def score(params: Params, policy: Policy, config: WorldConfig, path: Path) -> None:
-    """Fly ``policy`` as evaluate@v does (its forests, episodes and seed); metrics to ``path``."""
-    metrics = evaluate_policy(policy, config, Forests.load(paths.forests_file("evaluation")),
-                              params.evaluate.episodes, seed=params.seed, progress=False).metrics()
+def score(params: Params, policy: Policy, config: WorldConfig) -> dict:
+    """Fly ``policy`` as evaluate@v does (its forests, episodes and seed); return the metrics."""
+    return evaluate_policy(policy, config, Forests.load(paths.forests_file("evaluation")),
+                           params.evaluate.episodes, seed=params.seed, progress=False).metrics()
+
+
+def save_score(params: Params, policy: Policy, config: WorldConfig, path: Path) -> None:
+    """:func:`score`, written to ``path`` and printed."""
+    metrics = score(params, policy, config)
     paths.write_json(path, metrics)
     print(json.dumps(metrics))

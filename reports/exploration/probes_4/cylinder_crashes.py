@@ -28,14 +28,12 @@ world = SwarmWorld(config, forests, episodes, seed=params.seed, respawn=False)
 world.reset(forest_index=np.arange(episodes) % len(forests))
 per_second = round(1 / (config.dt * config.control_steps))
 
-history = []  # per decision: positions, velocities, actions, the six observed cylinders
+history = []  # per decision: the actions, and where the six observed cylinders stand
 crashes = []
 while world.alive.any():
-    obs = world.observation(policy.kind)
-    action = policy.act(obs)
-    rel, rad = world._closest
-    history.append((world.position.copy(), world.velocity.copy(), action.copy(),
-                    world.position[..., None, :2] + rel))
+    action = policy.act(world.observation(policy.kind))
+    relative = world.obstacle_observation().reshape(episodes, config.n_drones, -1, 3)[..., :2]
+    history.append((action, world.position[..., None, :2] + relative))
     result = world.step(action)
     for e, i in zip(*np.nonzero(result.outcome == Outcome.CYLINDER)):
         crashes.append((len(history) - 1, e, i, world.position[e, i].copy(),
@@ -43,7 +41,7 @@ while world.alive.any():
 
 print(f"{policy.kind} {policy.speed:g} m/s: {len(crashes)} drones lost to cylinders of "
       f"{episodes * config.n_drones}")
-speed, vy, in_six_now, in_six_1s, rank_now, steer, x_hit, surface_rank = [], [], [], [], [], [], [], []
+speed, vy, in_six_now, in_six_1s, rank_now, steer, x_hit = [], [], [], [], [], [], []
 per_episode = np.zeros(episodes, int)
 for step, e, i, p, v in crashes:
     per_episode[e] += 1
@@ -51,7 +49,7 @@ for step, e, i, p, v in crashes:
     hit = np.argmin(gap)
     center = world.centers[e, hit]
     def observed(k):
-        seen = history[max(k, 0)][3][e, i]
+        seen = history[max(k, 0)][1][e, i]
         d = np.hypot(*(seen - center).T)
         return d.min() < 1e-6, int(np.argmin(d))
     now, r = observed(step)
@@ -60,7 +58,7 @@ for step, e, i, p, v in crashes:
     in_six_1s.append(observed(step - per_second)[0])
     speed.append(np.linalg.norm(v))
     vy.append(abs(v[1]))
-    actions = np.array([history[k][2][e, i] for k in range(max(0, step - per_second + 1), step + 1)])
+    actions = np.array([history[k][0][e, i] for k in range(max(0, step - per_second + 1), step + 1)])
     steer.append(np.abs(actions[:, 1]).max())
     x_hit.append(p[0])
 speed, vy, steer, x_hit = map(np.array, (speed, vy, steer, x_hit))

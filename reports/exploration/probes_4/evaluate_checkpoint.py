@@ -11,13 +11,13 @@ import sys
 from pathlib import Path
 
 from stable_baselines3 import PPO
-from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from stable_baselines3.common.vec_env import VecNormalize
 
+from common import score
 from replicate import paths
 from replicate.cli import _worlds, set_threads
 from replicate.config import load_params
 from replicate.envs.vec_env import SwarmVecEnv
-from replicate.evaluation.evaluate import evaluate_policy
 from replicate.policies import from_sb3
 from replicate.world.forest import Forests
 
@@ -34,8 +34,7 @@ venv = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), env)
 model = PPO.load(checkpoint / "model.zip", env=venv, device="cpu")
 policy = from_sb3(model, venv, {"kind": "teacher", "speed": speed, "stage": "probe",
                                 "control_steps": params.control_steps, "observe_position": True})
-metrics = evaluate_policy(policy, eval_config, Forests.load(paths.forests_file("evaluation")),
-                          params.evaluate.episodes, seed=params.seed, progress=False).metrics()
+metrics = score(params, policy, eval_config)
 print(json.dumps({"interactions": state["interactions"], "wall_time_s": round(state["wall_time_s"]),
                   "log_std": [round(x, 2) for x in model.policy.log_std.tolist()],
                   "success_rate": metrics["success_rate"], "mean_vx": round(metrics["mean_vx"], 2),

@@ -25,8 +25,7 @@ variant, out = sys.argv[1], Path(sys.argv[2])
 params = load_params("params.yaml")
 set_threads(1)
 lr = params.teacher.learning_rate
-changes = {"anneal": {"learning_rate": lambda remaining: lr * remaining},
-           "anneal_lowstd": {"learning_rate": lambda remaining: lr * remaining,
-                             "log_std_init": -2.5}}[variant]
+decay = {"learning_rate": lambda remaining: lr * remaining}  # SB3: remaining goes 1 -> 0
+changes = {"anneal": decay, "anneal_lowstd": {**decay, "log_std_init": -2.5}}[variant]
 run = dataclasses.replace(teacher_run(params), **changes)
 train_and_score(params, run, 3.0, out, f"probe4-{variant}")

@@ -10,7 +10,7 @@ and writes ``<out>/student`` and ``<out>/student_eval.json`` (the evaluate@v for
 import sys
 from pathlib import Path
 
-from common import score
+from common import save_score
 from probe_ahead import observe_ahead
 from replicate import paths
 from replicate.cli import _worlds, set_threads
@@ -34,4 +34,4 @@ best, curve, record = run_dagger(
 paths.write_csv(out / "dagger_curve.csv", curve)
 paths.write_json(out / "dagger_record.json", record)
 best.save(out / "student")
-score(params, best, eval_config, out / "student_eval.json")
+save_score(params, best, eval_config, out / "student_eval.json")
