@@ -20,7 +20,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   batch_size: 6250   # Table I: 50,000
   n_epochs: 5
   learning_rate: 0.0003
-  gamma: 0.99
+  gamma: 0.951       # Table I: 0.99 per dt = 0.02 s; 0.99^5 per decision keeps its 2 s horizon
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
