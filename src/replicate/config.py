@@ -96,7 +96,7 @@ class TeacherParams(Section):
     learning_rate: float = spec(3e-4, 0, open_low=True)
     """Adam step size (Table I)"""
     gamma: float = spec(0.99, 0, 1)
-    """discount (Table I)"""
+    """discount per decision (Table I: 0.99 per dt; 0.99^control_steps keeps its 2 s horizon)"""
     gae_lambda: float = spec(0.95, 0, 1)
     """GAE lambda (Table I)"""
     clip_range: float = spec(0.2, 0, open_low=True)
