@@ -21,7 +21,7 @@ teacher:
   batch_size: 500
   n_epochs: 1
   learning_rate: 0.0003
-  gamma: 0.951
+  gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0

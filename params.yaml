@@ -14,21 +14,21 @@ forests:
   density: 0.04      # pinned (the paper is silent)
 
 teacher:             # Table I where it works; the deviations are measured in the README
-  total_timesteps: 20000000   # policy decisions (each held 5 x dt)
+  total_timesteps: 35000000   # policy decisions (each held 5 x dt): 70 min alone on 2 cores
   n_envs: 50
   n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
   batch_size: 6250   # Table I: 50,000
   n_epochs: 5
   learning_rate: 0.0003
-  gamma: 0.951       # Table I: 0.99 per dt = 0.02 s; 0.99^5 per decision keeps its 2 s horizon
+  gamma: 0.99        # Table I, per dt = 0.02 s: a 2 s horizon (0.99^5 per 5-dt decision)
   gae_lambda: 0.95
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
   net_arch: [512, 512]
   log_std_init: -1.5     # SB3: 0, i.e. +-15 m/s^2 white noise at the start
-  curriculum: 0.5        # forests densify over the first half of the budget...
-  curriculum_start: 0.1  # ...from 10 % of their cylinders
+  curriculum_timesteps: 10000000  # forests densify over the first 10 M decisions...
+  curriculum_start: 0.1           # ...from 10 % of their cylinders
   reward_clip: 1000.0    # SB3: 10, which clips -1000 and -450 alike
   checkpoint_every: 5
 
@@ -53,7 +53,7 @@ dagger:
   batch_size: 512
   learning_rate: 0.0001
   validate_every: 10
-  validation_episodes: 10
+  validation_episodes: 20   # all validation forests: a 10-forest score jumps by tens of points
 
 evaluate:
   episodes: 100

@@ -105,6 +105,8 @@ def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
     ("dagger", "horizon", "long", "dagger.horizon must be a number"),
     (None, "beta", 1.5, r"beta must be in \[0, 1\]"),
     ("teacher", "n_epoch", 3, "teacher: unknown key"),
+    ("teacher", "curriculum_timesteps", 10**9,
+     r"teacher.curriculum_timesteps must be in \[0, teacher.total_timesteps"),
 ])
 def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
     params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())

@@ -65,3 +65,19 @@ def test_a_policy_refuses_a_world_it_was_not_trained_for():
     policy.check_world(WorldConfig(control_steps=5))
     with pytest.raises(ValueError, match="control_steps=5"):
         policy.check_world(WorldConfig(control_steps=1))
+
+
+@pytest.mark.parametrize("control_steps", [1, 5])
+def test_teacher_discount_and_curriculum_follow_the_params(tmp_path, control_steps):
+    import yaml
+
+    from replicate.config import load_params
+    from replicate.training.teacher import teacher_run
+
+    params = {"control_steps": control_steps,
+              "teacher": {"gamma": 0.99, "total_timesteps": 40, "curriculum_timesteps": 10}}
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    run = teacher_run(load_params(tmp_path / "params.yaml"))
+    # Table I's discount is per dt: a decision held control_steps x dt keeps the 2 s horizon.
+    assert run.gamma == pytest.approx(0.99**control_steps)
+    assert run.curriculum * run.total_timesteps == pytest.approx(10)

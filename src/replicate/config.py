@@ -96,7 +96,8 @@ class TeacherParams(Section):
     learning_rate: float = spec(3e-4, 0, open_low=True)
     """Adam step size (Table I)"""
     gamma: float = spec(0.99, 0, 1)
-    """discount per decision (Table I: 0.99 per dt; 0.99^control_steps keeps its 2 s horizon)"""
+    """discount per dt (Table I); a decision held control_steps x dt is discounted by
+    gamma^control_steps, which keeps Table I's 2 s horizon"""
     gae_lambda: float = spec(0.95, 0, 1)
     """GAE lambda (Table I)"""
     clip_range: float = spec(0.2, 0, open_low=True)
@@ -109,15 +110,21 @@ class TeacherParams(Section):
     """policy and value MLPs (Table I)"""
     log_std_init: float = spec(0.0, -5, 2)
     """initial log std of the Gaussian policy (SB3's default 0)"""
-    curriculum: float = spec(0.0, 0, 1)
-    """share of the budget over which the training forests densify to the pinned density
-    (0: none)"""
+    curriculum_timesteps: int = spec(0, 0)
+    """decisions over which the training forests densify to the pinned density (0: none);
+    at most total_timesteps"""
     curriculum_start: float = spec(0.0, 0, 1)
     """share of the cylinders present when the curriculum starts"""
     reward_clip: float = spec(10.0, 0, open_low=True)
     """normalised rewards are clipped to +-this; at SB3's 10, -1000 and -450 both clip to -10"""
     checkpoint_every: int = spec(5, 1)
     """rollouts between checkpoints"""
+
+    def _check(self, name: str) -> None:
+        super()._check(name)
+        if self.curriculum_timesteps > self.total_timesteps:
+            raise ValueError(f"{name}.curriculum_timesteps must be in [0, {name}.total_timesteps = "
+                             f"{self.total_timesteps:g}], got {self.curriculum_timesteps!r}")
 
 
 @dataclass

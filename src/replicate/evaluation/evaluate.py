@@ -79,7 +79,7 @@ def evaluate_policy(policy: Policy, config: WorldConfig, forests: Forests, episo
     world.reset(forest_index=np.arange(episodes) % len(forests))
     outcome = np.zeros((episodes, config.n_drones), dtype=np.int64)
     vx, positions, speeds, flying = [], [world.position[:keep].copy()], [], []
-    decisions = -(-config.max_steps // config.control_steps)  # each holds control_steps x dt
+    decisions = math.ceil(config.max_steps / config.control_steps)  # each holds control_steps x dt
     with tqdm(total=decisions, desc=f"evaluate {policy.kind}", disable=not progress,
               mininterval=2) as bar:
         while world.alive.any():
