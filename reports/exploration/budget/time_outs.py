@@ -13,19 +13,17 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "probes_4"))
-from common import evaluation_world  # noqa: E402
+from common import evaluation_swarms  # noqa: E402
 from replicate.cli import set_threads  # noqa: E402
 from replicate.config import load_params  # noqa: E402
 from replicate.policies import load_policy  # noqa: E402
-from replicate.world.swarm import Outcome, SwarmWorld  # noqa: E402
+from replicate.world.swarm import Outcome  # noqa: E402
 
 set_threads(1)
 params = load_params("params.yaml")
 policy = load_policy(sys.argv[1])
-config, forests = evaluation_world(policy)
+config, world = evaluation_swarms(params, policy)
 episodes = params.evaluate.episodes
-world = SwarmWorld(config, forests, episodes, seed=params.seed, respawn=False)
-world.reset(forest_index=np.arange(episodes) % len(forests))
 decision_s = config.dt * config.control_steps
 
 positions = []  # per decision, every drone's position

@@ -1,7 +1,9 @@
-"""What the probes share: the evaluate stage's world for a policy, and train-then-score."""
+"""What the probes share: the evaluate stage's world and episodes for a policy, and train-then-score."""
 
 import json
 from pathlib import Path
+
+import numpy as np
 
 from replicate import paths
 from replicate.cli import _worlds
@@ -11,12 +13,25 @@ from replicate.policies import Policy
 from replicate.training.ppo import PPORun, train_ppo
 from replicate.world.config import WorldConfig
 from replicate.world.forest import Forests
+from replicate.world.swarm import SwarmWorld
 
 
 def evaluation_world(policy: Policy) -> tuple[WorldConfig, Forests]:
     """The evaluate stage's world and forests for ``policy``."""
     forests = Forests.load(paths.forests_file("evaluation"))
     return WorldConfig(speed=policy.speed, length=forests.length, **policy.interface), forests
+
+
+def evaluation_swarms(params: Params, policy: Policy) -> tuple[WorldConfig, SwarmWorld]:
+    """The evaluate stage's episodes for ``policy`` (its forests and seed), reset and ready to fly.
+
+    Episode k flies forest k, so re-flying them reproduces the stage's outcomes drone by drone.
+    """
+    config, forests = evaluation_world(policy)
+    episodes = params.evaluate.episodes
+    world = SwarmWorld(config, forests, episodes, seed=params.seed, respawn=False)
+    world.reset(forest_index=np.arange(episodes) % len(forests))
+    return config, world
 
 
 def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str) -> None:

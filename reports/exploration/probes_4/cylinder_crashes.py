@@ -13,19 +13,17 @@ import sys
 
 import numpy as np
 
-from common import evaluation_world
+from common import evaluation_swarms
 from replicate.cli import set_threads
 from replicate.config import load_params
 from replicate.policies import load_policy
-from replicate.world.swarm import Outcome, SwarmWorld
+from replicate.world.swarm import Outcome
 
 set_threads(1)
 params = load_params("params.yaml")
 policy = load_policy(sys.argv[1])
-config, forests = evaluation_world(policy)
+config, world = evaluation_swarms(params, policy)
 episodes = params.evaluate.episodes
-world = SwarmWorld(config, forests, episodes, seed=params.seed, respawn=False)
-world.reset(forest_index=np.arange(episodes) % len(forests))
 per_second = round(1 / (config.dt * config.control_steps))
 
 history = []  # per decision: the actions, and where the six observed cylinders stand
@@ -75,7 +73,7 @@ independent = [episodes * math.comb(n, k) * rate**k * (1 - rate) ** (n - k) for 
 print(f"episodes with 0, 1, ..., {n} drones lost to cylinders: "
       + ", ".join(map(str, np.bincount(per_episode, minlength=n + 1)))
       + "; if drones crashed independently: " + ", ".join(f"{x:.0f}" for x in independent))
-edges = np.arange(0, forests.length + 5, 5)
+edges = np.arange(0, config.length + 5, 5)
 counts, _ = np.histogram(x_hit, edges)
 print("x of the crash [m]: " + ", ".join(f"{lo:g}-{hi:g}: {c}" for lo, hi, c
                                         in zip(edges[:-1], edges[1:], counts)))
