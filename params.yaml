@@ -21,7 +21,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   n_epochs: 5
   learning_rate: 0.0003
   gamma: 0.99        # Table I, per dt = 0.02 s: a 2 s horizon (0.99^5 per 5-dt decision)
-  gae_lambda: 0.95
+  gae_lambda: 0.95   # Table I, per dt (0.95^5 = 0.774 per decision)
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5

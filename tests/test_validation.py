@@ -75,9 +75,11 @@ def test_teacher_discount_and_curriculum_follow_the_params(tmp_path, control_ste
     from replicate.training.teacher import teacher_run
 
     params = {"control_steps": control_steps,
-              "teacher": {"gamma": 0.99, "total_timesteps": 40, "curriculum_timesteps": 10}}
+              "teacher": {"gamma": 0.99, "gae_lambda": 0.95, "total_timesteps": 40,
+                          "curriculum_timesteps": 10}}
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
     run = teacher_run(load_params(tmp_path / "params.yaml"))
-    # Table I's discount is per dt: a decision held control_steps x dt keeps the 2 s horizon.
+    # Table I's discount and lambda are per dt: a decision held control_steps x dt keeps them.
     assert run.gamma == pytest.approx(0.99**control_steps)
-    assert run.curriculum * run.total_timesteps == pytest.approx(10)
+    assert run.gae_lambda == pytest.approx(0.95**control_steps)
+    assert run.curriculum_timesteps == 10

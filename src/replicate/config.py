@@ -99,7 +99,8 @@ class TeacherParams(Section):
     """discount per dt (Table I); a decision held control_steps x dt is discounted by
     gamma^control_steps, which keeps Table I's 2 s horizon"""
     gae_lambda: float = spec(0.95, 0, 1)
-    """GAE lambda (Table I)"""
+    """GAE lambda per dt (Table I); a decision held control_steps x dt uses
+    gae_lambda^control_steps, as the discount does"""
     clip_range: float = spec(0.2, 0, open_low=True)
     """PPO clip (Table I)"""
     ent_coef: float = spec(0.0, 0)

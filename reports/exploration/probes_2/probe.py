@@ -20,7 +20,7 @@ if os.environ.get("POS"):
     S.SwarmWorld.quad_observation = quad
 kw = dict(name="teacher", observation="teacher", total_timesteps=4_000_000, n_envs=50, n_steps=100,
           batch_size=6250, n_epochs=5, learning_rate=3e-4, net_arch=[512, 512], value_arch=[512, 512],
-          checkpoint_every=4, seed=0, log_std_init=-1.5, curriculum=0.5, curriculum_start=0.1,
+          checkpoint_every=4, seed=0, log_std_init=-1.5, curriculum_timesteps=2_000_000, curriculum_start=0.1,
           reward_clip=1000.0)
 speed = 3.0
 REPEAT = int(os.environ.get("REPEAT", "1"))

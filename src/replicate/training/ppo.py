@@ -57,9 +57,9 @@ class PPORun:
     """stop early once a rollout's mean v_x reaches this (student pre-training)"""
     log_std_init: float = 0.0
     """initial log standard deviation of the Gaussian policy"""
-    curriculum: float = 0.0
-    """share of the budget over which the forests densify from curriculum_start to the
-    pinned density (0: no curriculum)"""
+    curriculum_timesteps: int = 0
+    """interactions over which the forests densify from curriculum_start to the pinned
+    density (0: no curriculum)"""
     curriculum_start: float = 0.0
     """density fraction at the start of the curriculum"""
     reward_clip: float = 10.0
@@ -102,9 +102,9 @@ class _RolloutLog(BaseCallback):
     def density_fraction(self) -> float:
         """Curriculum: the share of each forest's cylinders present, ramping linearly to 1."""
         run = self.run
-        if run.curriculum <= 0:
+        if run.curriculum_timesteps <= 0:
             return 1.0
-        progress = self.num_timesteps / (run.curriculum * run.total_timesteps)
+        progress = self.num_timesteps / run.curriculum_timesteps
         return min(1.0, run.curriculum_start + (1 - run.curriculum_start) * progress)
 
     def _on_training_start(self) -> None:

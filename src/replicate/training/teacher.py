@@ -12,15 +12,16 @@ from replicate.world.forest import Forests
 def teacher_run(params: Params) -> PPORun:
     """The PPO settings of the teacher stage."""
     t = params.teacher
-    # Table I's discount is per dt; one decision holds its action for control_steps x dt.
+    # Table I's discount and GAE lambda are per dt; a decision holds its action control_steps x dt.
     gamma = t.gamma**params.control_steps
+    gae_lambda = t.gae_lambda**params.control_steps
     return PPORun(
         name="teacher", observation="teacher", total_timesteps=t.total_timesteps,
         n_envs=t.n_envs, n_steps=t.n_steps, batch_size=t.batch_size, n_epochs=t.n_epochs,
-        learning_rate=t.learning_rate, gamma=gamma, gae_lambda=t.gae_lambda,
+        learning_rate=t.learning_rate, gamma=gamma, gae_lambda=gae_lambda,
         clip_range=t.clip_range, ent_coef=t.ent_coef, vf_coef=t.vf_coef, net_arch=t.net_arch,
         value_arch=t.net_arch, checkpoint_every=t.checkpoint_every, seed=params.seed,
-        log_std_init=t.log_std_init, curriculum=t.curriculum_timesteps / t.total_timesteps,
+        log_std_init=t.log_std_init, curriculum_timesteps=t.curriculum_timesteps,
         curriculum_start=t.curriculum_start, reward_clip=t.reward_clip)
 
 
