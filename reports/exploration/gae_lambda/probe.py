@@ -5,7 +5,8 @@
 Table I's lambda = 0.95, like its gamma = 0.99, belongs to a policy acting every dt; ours decides
 every control_steps dt, and teacher_run raises gamma to control_steps but keeps lambda per
 decision (gamma * lambda = 0.90 a decision, ~1 s of credit). Here lambda = 0.95^5 = 0.774 per
-decision, the paper's ~0.2 s. Everything else, seed included, is the stage's.
+decision, the paper's ~0.2 s. Everything else, seed included, is the stage's. (Since the
+branch gae-lambda-dt teacher_run does this itself; the probe still sets the same 0.774.)
 
 Writes curve.csv, record.json, policy/ and eval.json there at the end of the budget;
 checkpoint/ is resumable, and probes_4/evaluate_checkpoint.py scores copies of it while it trains.
