@@ -83,3 +83,24 @@ def test_teacher_discount_and_curriculum_follow_the_params(tmp_path, control_ste
     assert run.gamma == pytest.approx(0.99**control_steps)
     assert run.gae_lambda == pytest.approx(0.95**control_steps)
     assert run.curriculum_timesteps == 10
+
+
+@pytest.mark.parametrize("curriculum_timesteps, decisions, fraction", [
+    (0, 0, 1.0),          # no curriculum: full forests from the start
+    (100, 0, 0.1),        # starts at curriculum_start
+    (100, 50, 0.55),      # linear ramp
+    (100, 100, 1.0),      # full density once the curriculum is over...
+    (100, 400, 1.0),      # ...and after it
+])
+def test_teacher_curriculum_ramps_the_density(tmp_path, curriculum_timesteps, decisions, fraction):
+    from tqdm import tqdm
+
+    from replicate.training.ppo import PPORun, _RolloutLog
+
+    run = PPORun(name="teacher", observation="teacher", total_timesteps=400, n_envs=1, n_steps=1,
+                 batch_size=1, n_epochs=1, learning_rate=1e-3, net_arch=[8], value_arch=[8],
+                 checkpoint_every=1, seed=0, curriculum_timesteps=curriculum_timesteps,
+                 curriculum_start=0.1)
+    log = _RolloutLog(run, tmp_path, "f", [], 0.0, tqdm(disable=True))
+    log.num_timesteps = decisions
+    assert log.density_fraction() == pytest.approx(fraction)
