@@ -13,16 +13,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "probes_4"))
-from common import evaluation_swarms  # noqa: E402
-from replicate.cli import set_threads  # noqa: E402
-from replicate.config import load_params  # noqa: E402
-from replicate.policies import load_policy  # noqa: E402
+from common import refly_evaluation  # noqa: E402
 from replicate.world.swarm import Outcome  # noqa: E402
 
-set_threads(1)
-params = load_params("params.yaml")
-policy = load_policy(sys.argv[1])
-config, world = evaluation_swarms(params, policy)
+params, policy, config, world = refly_evaluation(sys.argv[1])
 episodes = params.evaluate.episodes
 decision_s = config.dt * config.control_steps
 

@@ -6,10 +6,10 @@ from pathlib import Path
 import numpy as np
 
 from replicate import paths
-from replicate.cli import _worlds
-from replicate.config import Params
+from replicate.cli import _worlds, set_threads
+from replicate.config import Params, load_params
 from replicate.evaluation.evaluate import evaluate_policy
-from replicate.policies import Policy
+from replicate.policies import Policy, load_policy
 from replicate.training.ppo import PPORun, train_ppo
 from replicate.world.config import WorldConfig
 from replicate.world.forest import Forests
@@ -32,6 +32,17 @@ def evaluation_swarms(params: Params, policy: Policy) -> tuple[WorldConfig, Swar
     world = SwarmWorld(config, forests, episodes, seed=params.seed, respawn=False)
     world.reset(forest_index=np.arange(episodes) % len(forests))
     return config, world
+
+
+def refly_evaluation(policy_path: str) -> tuple[Params, Policy, WorldConfig, SwarmWorld]:
+    """Load the policy at ``policy_path`` (1 torch thread) and set up its evaluate-stage episodes.
+
+    :return: the params, the policy, its world's config and the reset world (``evaluation_swarms``)
+    """
+    set_threads(1)
+    params = load_params("params.yaml")
+    policy = load_policy(policy_path)
+    return (params, policy, *evaluation_swarms(params, policy))
 
 
 def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str) -> None:

@@ -13,16 +13,10 @@ import sys
 
 import numpy as np
 
-from common import evaluation_swarms
-from replicate.cli import set_threads
-from replicate.config import load_params
-from replicate.policies import load_policy
+from common import refly_evaluation
 from replicate.world.swarm import Outcome
 
-set_threads(1)
-params = load_params("params.yaml")
-policy = load_policy(sys.argv[1])
-config, world = evaluation_swarms(params, policy)
+params, policy, config, world = refly_evaluation(sys.argv[1])
 episodes = params.evaluate.episodes
 per_second = round(1 / (config.dt * config.control_steps))
 

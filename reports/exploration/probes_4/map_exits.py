@@ -1,0 +1,44 @@
+"""Where a shipped policy's drones leave the map, over the evaluate stage's 100 episodes.
+
+    python reports/exploration/probes_4/map_exits.py data/models/student_3ms
+
+Re-flies the evaluation episodes (same forests and seed) and, for every drone that leaves the
+map box, reports which face it crossed, where along x, when, and how fast it was moving.
+"""
+
+import sys
+from collections import Counter
+
+import numpy as np
+
+from common import refly_evaluation
+from replicate.world.swarm import Outcome
+
+params, policy, config, world = refly_evaluation(sys.argv[1])
+episodes = params.evaluate.episodes
+decision_s = config.dt * config.control_steps
+
+exits = []  # (face, episode, x, time, velocity)
+decision = 0
+while world.alive.any():
+    result = world.step(policy.act(world.observation(policy.kind)))
+    decision += 1
+    for e, i in zip(*np.nonzero(result.outcome == Outcome.OUT_OF_MAP)):
+        p, v = world.position[e, i], world.velocity[e, i]
+        # the map box of SwarmWorld.step: x in [0, L], |y| <= width / 2, z in [0, height]
+        faces = {"ground": p[2] < 0, "ceiling": p[2] > config.height, "back (x < 0)": p[0] < 0,
+                 "side y < 0": p[1] < -config.width / 2, "side y > 0": p[1] > config.width / 2,
+                 "x > L": p[0] > config.length}
+        face = next((name for name, out in faces.items() if out), "?")
+        exits.append((face, e, p[0], decision * decision_s, v.copy()))
+
+print(f"{policy.kind} {policy.speed:g} m/s: {len(exits)} drones left the map of "
+      f"{episodes * config.n_drones}, in {len({e for _, e, *_ in exits})} episodes")
+if exits:
+    print("faces: " + ", ".join(f"{face} {n}" for face, n in Counter(f for f, *_ in exits).most_common()))
+    x, t = np.array([x for _, _, x, _, _ in exits]), np.array([t for *_, t, _ in exits])
+    v = np.array([v for *_, v in exits])
+    print(f"x at the exit (10 / 50 / 90 %): " + " / ".join(f"{q:.1f}" for q in np.percentile(x, [10, 50, 90])) + " m")
+    print(f"time of the exit (10 / 50 / 90 %): " + " / ".join(f"{q:.1f}" for q in np.percentile(t, [10, 50, 90])) + " s")
+    print(f"velocity at the exit, median: v_x {np.median(v[:, 0]):.2f}, |v_y| {np.median(abs(v[:, 1])):.2f}, "
+          f"v_z {np.median(v[:, 2]):.2f} m/s")
