@@ -18,7 +18,13 @@ params, policy, config, world = refly_evaluation(sys.argv[1])
 episodes = params.evaluate.episodes
 decision_s = config.dt * config.control_steps
 
-exits = []  # (face, episode, x, time, velocity)
+
+def percentiles(values) -> str:
+    """The 10th, 50th and 90th percentiles, as "a / b / c"."""
+    return " / ".join(f"{q:.1f}" for q in np.percentile(values, [10, 50, 90]))
+
+
+exits = []  # (face, episode, x, time, velocity), one per drone that left
 decision = 0
 while world.alive.any():
     result = world.step(policy.act(world.observation(policy.kind)))
@@ -33,12 +39,11 @@ while world.alive.any():
         exits.append((face, e, p[0], decision * decision_s, v.copy()))
 
 print(f"{policy.kind} {policy.speed:g} m/s: {len(exits)} drones left the map of "
-      f"{episodes * config.n_drones}, in {len({e for _, e, *_ in exits})} episodes")
+      f"{episodes * config.n_drones}, in {len({row[1] for row in exits})} episodes")
 if exits:
-    print("faces: " + ", ".join(f"{face} {n}" for face, n in Counter(f for f, *_ in exits).most_common()))
-    x, t = np.array([x for _, _, x, _, _ in exits]), np.array([t for *_, t, _ in exits])
-    v = np.array([v for *_, v in exits])
-    print(f"x at the exit (10 / 50 / 90 %): " + " / ".join(f"{q:.1f}" for q in np.percentile(x, [10, 50, 90])) + " m")
-    print(f"time of the exit (10 / 50 / 90 %): " + " / ".join(f"{q:.1f}" for q in np.percentile(t, [10, 50, 90])) + " s")
+    face, _, x, t, v = (np.array(column) for column in zip(*exits))
+    print("faces: " + ", ".join(f"{name} {n}" for name, n in Counter(face.tolist()).most_common()))
+    print(f"x at the exit (10 / 50 / 90 %): {percentiles(x)} m")
+    print(f"time of the exit (10 / 50 / 90 %): {percentiles(t)} s")
     print(f"velocity at the exit, median: v_x {np.median(v[:, 0]):.2f}, |v_y| {np.median(abs(v[:, 1])):.2f}, "
           f"v_z {np.median(v[:, 2]):.2f} m/s")
