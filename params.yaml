@@ -14,7 +14,7 @@ forests:
   density: 0.04      # pinned (the paper is silent)
 
 teacher:             # Table I where it works; the deviations are measured in the README
-  total_timesteps: 35000000   # policy decisions (each held 5 x dt): 70 min alone on 2 cores
+  total_timesteps: 80000000   # policy decisions (each held 5 x dt)
   n_envs: 50
   n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
   batch_size: 6250   # Table I: 50,000
@@ -25,7 +25,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   clip_range: 0.2
   ent_coef: 0.0
   vf_coef: 0.5
-  net_arch: [512, 512]
+  net_arch: [256, 256]   # Table I: [512, 512]; a third of the update's cost (README)
   log_std_init: -1.5     # SB3: 0, i.e. +-15 m/s^2 white noise at the start
   curriculum_timesteps: 10000000  # forests densify over the first 10 M decisions...
   curriculum_start: 0.1           # ...from 10 % of their cylinders
