@@ -8,6 +8,7 @@ import tracemalloc
 import numba
 import numpy as np
 import pytest
+import torch
 
 from replicate import SwarmVecEnv, WorldConfig, depth_features, generate_forests, minpool_depth, render_depth, Stream
 
@@ -60,6 +61,41 @@ def test_bench_vec_env_step_50_forests(benchmark, kind, regime, threads):
     actions = np.random.default_rng(0).uniform(-scale, scale, (env.num_envs, 3)).astype(np.float32)
     benchmark(env.step, actions)
     benchmark.extra_info["drones"] = env.num_envs
+
+
+@pytest.fixture(params=THREADS, ids=lambda n: f"{n}torch")
+def torch_threads(request):
+    previous = torch.get_num_threads()
+    torch.set_num_threads(request.param)
+    yield request.param
+    torch.set_num_threads(previous)
+
+
+@pytest.mark.parametrize("width", [512, 256], ids=lambda w: f"mlp{w}x{w}")
+def test_bench_teacher_ppo_minibatch(benchmark, width, torch_threads):
+    """One of PPO's Adam steps on a 6,250-sample minibatch of teacher observations (42 values):
+    the policy and value MLPs forward and backward, as PPO.train runs 20 of them a rollout."""
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    obs_space = spaces.Box(-np.inf, np.inf, (42,), np.float32)
+    policy = ActorCriticPolicy(obs_space, spaces.Box(-1, 1, (3,), np.float32), lambda _: 3e-4,
+                               net_arch={"pi": [width, width], "vf": [width, width]})
+    rng = np.random.default_rng(0)
+    obs = torch.as_tensor(rng.normal(size=(6250, 42)), dtype=torch.float32)
+    actions = torch.as_tensor(rng.uniform(-1, 1, (6250, 3)), dtype=torch.float32)
+
+    def adam_step():
+        values, log_prob, _ = policy.evaluate_actions(obs, actions)
+        loss = values.square().mean() - log_prob.mean()
+        policy.optimizer.zero_grad()
+        loss.backward()
+        policy.optimizer.step()
+        return loss.item()
+
+    first = adam_step()
+    benchmark(adam_step)
+    assert adam_step() < first  # the steps descend: the benchmark timed real updates
 
 
 def test_250_drone_env_memory():
