@@ -14,14 +14,13 @@ import dataclasses
 import sys
 import time
 
-from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import CallbackList
-from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
 from replicate import paths
 from replicate.cli import _worlds, set_threads
 from replicate.config import load_params
 from replicate.envs.vec_env import SwarmVecEnv
+from replicate.training.ppo import make_ppo
 from replicate.training.teacher import teacher_run
 from replicate.world.forest import Forests
 
@@ -31,11 +30,7 @@ set_threads(threads)
 run = dataclasses.replace(teacher_run(params), net_arch=width, value_arch=width)
 config, _ = _worlds(params, 7.0)
 env = SwarmVecEnv(config, Forests.load(paths.forests_file("train")), run.n_envs, "teacher", seed=0)
-venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
-model = PPO("MlpPolicy", venv, n_steps=run.n_steps, batch_size=run.batch_size,
-            n_epochs=run.n_epochs, gamma=run.gamma, gae_lambda=run.gae_lambda, device="cpu",
-            seed=0, policy_kwargs={"net_arch": {"pi": width, "vf": width},
-                                   "log_std_init": run.log_std_init})
+model = make_ppo(run, env)
 model._setup_learn(run.total_timesteps)
 callback = CallbackList([])
 callback.init_callback(model)

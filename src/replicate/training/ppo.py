@@ -143,6 +143,23 @@ def save_checkpoint(path: Path, model: PPO, fingerprint: str, curve: list[dict],
         (tmp / "state.json").write_text(json.dumps(state))
 
 
+def make_ppo(run: PPORun, env: SwarmVecEnv) -> PPO:
+    """A fresh SB3 PPO with ``run``'s settings on ``env``, wrapped in VecMonitor and VecNormalize.
+
+    :param run: the run's settings
+    :param env: the swarm VecEnv to learn in
+    :return: the untrained model; ``model.get_env()`` is the normalised VecEnv
+    """
+    venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
+    return PPO(
+        "MlpPolicy", venv, learning_rate=run.learning_rate, n_steps=run.n_steps,
+        batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,
+        gae_lambda=run.gae_lambda, clip_range=run.clip_range, ent_coef=run.ent_coef,
+        vf_coef=run.vf_coef, seed=run.seed, device="cpu",
+        policy_kwargs={"net_arch": {"pi": run.net_arch, "vf": run.value_arch},
+                       "log_std_init": run.log_std_init})
+
+
 def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Path,
               fingerprint: str) -> tuple[Policy, list[dict], dict]:
     """Train (or resume) PPO; return the deterministic actor, its curve and its record.
@@ -162,14 +179,8 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
         curve, wall_before = state["curve"], state["wall_time_s"]
         tqdm.write(f"{run.name}: resuming from {state['interactions']:,} interactions")
     else:
-        venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
-        model = PPO(
-            "MlpPolicy", venv, learning_rate=run.learning_rate, n_steps=run.n_steps,
-            batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,
-            gae_lambda=run.gae_lambda, clip_range=run.clip_range, ent_coef=run.ent_coef,
-            vf_coef=run.vf_coef, seed=run.seed, device="cpu",
-            policy_kwargs={"net_arch": {"pi": run.net_arch, "vf": run.value_arch},
-                           "log_std_init": run.log_std_init})
+        model = make_ppo(run, env)
+        venv = model.get_env()
         curve, wall_before, state = [], 0.0, None
 
     finished = state is not None and state["finished"]
