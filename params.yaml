@@ -49,7 +49,7 @@ dagger:
   iterations: 300          # 300 x 5 drones x 250 steps = 375,000 interactions (Sec. III)
   n_envs: 1
   horizon: 250             # T
-  gradient_steps: 20       # bounded: 20 x 512 samples per iteration, about 8 s on 2 cores
+  gradient_steps: 20       # bounded: 20 x 512 samples per iteration, an iteration takes about 2 s on 2 cores
   batch_size: 512
   learning_rate: 0.0001
   validate_every: 10
