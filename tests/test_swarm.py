@@ -154,6 +154,20 @@ def test_time_out_and_removed_drones_stay_put():
     assert (result.reward == 0).all() and not result.terminated.any()
 
 
+def test_restart_respawns_the_ended_and_redraws_swarms_out_of_time(config, forests):
+    world = SwarmWorld(config, forests, 2, seed=0, respawn=True)
+    world.position[..., 0] += 20.0
+    world.steps[:] = [config.max_steps, 5]
+    centers = world.centers.copy()
+    ended = np.zeros((2, 5), bool)
+    ended[1, 2] = True
+    world.restart(ended)
+    assert list(world.steps) == [0, 5]
+    assert np.all(world.position[0, :, 0] < 2) and not np.array_equal(world.centers[0], centers[0])
+    np.testing.assert_array_equal(world.centers[1], centers[1])
+    assert world.position[1, 2, 0] < 2 and np.all(np.delete(world.position[1, :, 0], 2) > 20)
+
+
 def test_shaped_reward_of_one_step():
     world = world_with(FAR, [0.5] * 6)
     pos = np.array([[1, -4, 5], [1, -2, 5], [1, 0, 5], [1, 2, 5], [1, 4, 5]], float)

@@ -54,5 +54,5 @@ distances = []
 for _ in range(2000):
     distances.append(nearest_flying_neighbour(train))
     result = train.step(policy.act(train.observation(policy.kind)))
-    train.spawn(result.terminated | result.truncated)
+    train.restart(result.terminated | result.truncated)
 summarise("training world", np.concatenate(distances))

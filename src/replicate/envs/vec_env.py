@@ -85,8 +85,7 @@ class SwarmVecEnv(VecEnv):
                 infos[k] = {"terminal_observation": obs[k].copy(),
                             "TimeLimit.truncated": bool(truncated[k]),
                             "outcome": Outcome(outcome[k]).name}
-            world.spawn(done)
-            world.reset(world.steps >= self.config.max_steps)
+            world.restart(done)
             # Only swarms with a respawned drone see anything new (o_swarm included).
             envs = np.flatnonzero(done.any(axis=1))
             n = world.n_drones

@@ -41,7 +41,8 @@ class DaggerData:
 def collect(world: SwarmWorld, teacher: Policy, student: Policy, weight: float, horizon: int):
     """Alg. 1 lines 6-8: T steps of a_t = w a_teacher + (1 - w) a_student, teacher-labelled.
 
-    Every drone yields ``horizon`` samples: a drone that crashes starts again at the line.
+    Every drone yields ``horizon`` samples: a drone that crashes starts again at the line, and
+    a swarm whose clock reaches the time limit gets a new forest, as in the teacher's VecEnv.
 
     :param weight: beta^i
     :return: student observations (T * E * N, 216) and teacher actions (T * E * N, 3)
@@ -55,7 +56,7 @@ def collect(world: SwarmWorld, teacher: Policy, student: Policy, weight: float, 
         obs.append(student_obs.reshape(-1, student_obs.shape[-1]))
         labels.append(teacher_action.reshape(-1, 3))
         result = world.step(action)
-        world.spawn(result.terminated | result.truncated)
+        world.restart(result.terminated | result.truncated)
     return np.concatenate(obs), np.concatenate(labels)
 
 

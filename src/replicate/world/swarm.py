@@ -157,6 +157,15 @@ class SwarmWorld:
         self.alive[env_idx, drone_idx] = True
         self.update_closest(np.unique(env_idx))
 
+    def restart(self, ended: np.ndarray) -> None:
+        """Training's rule for ended episodes: the drones in ``ended`` go back to their start slots,
+        and a swarm whose clock reached the time limit gets a new forest and a new start.
+
+        :param ended: (E, N) mask of the drones whose episode ended in the last step
+        """
+        self.spawn(ended)
+        self.reset(self.steps >= self.config.max_steps)
+
     def update_closest(self, envs=slice(None)) -> None:
         """Recompute the closest cylinders (o_obs) of the swarms ``envs`` after drones moved."""
         c = self.config
