@@ -71,3 +71,11 @@ def save_score(params: Params, policy: Policy, config: WorldConfig, path: Path) 
     metrics = score(params, policy, config)
     paths.write_json(path, metrics)
     print(json.dumps(metrics))
+
+
+def print_x_histogram(label: str, x: np.ndarray, length: float) -> None:
+    """Print how many of the events at ``x`` fall in each 5 m band of a ``length`` m course."""
+    edges = np.arange(0, length + 5, 5)
+    counts, _ = np.histogram(x, edges)
+    print(f"{label}: " + ", ".join(f"{lo:g}-{hi:g}: {c}" for lo, hi, c
+                                   in zip(edges[:-1], edges[1:], counts)))

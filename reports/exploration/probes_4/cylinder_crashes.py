@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from common import refly_evaluation
+from common import print_x_histogram, refly_evaluation
 from replicate.world.swarm import Outcome
 
 params, policy, config, world = refly_evaluation(sys.argv[1])
@@ -67,7 +67,4 @@ independent = [episodes * math.comb(n, k) * rate**k * (1 - rate) ** (n - k) for 
 print(f"episodes with 0, 1, ..., {n} drones lost to cylinders: "
       + ", ".join(map(str, np.bincount(per_episode, minlength=n + 1)))
       + "; if drones crashed independently: " + ", ".join(f"{x:.0f}" for x in independent))
-edges = np.arange(0, config.length + 5, 5)
-counts, _ = np.histogram(x_hit, edges)
-print("x of the crash [m]: " + ", ".join(f"{lo:g}-{hi:g}: {c}" for lo, hi, c
-                                        in zip(edges[:-1], edges[1:], counts)))
+print_x_histogram("x of the crash [m]", x_hit, config.length)

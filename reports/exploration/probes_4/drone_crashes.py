@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from common import refly_evaluation
+from common import print_x_histogram, refly_evaluation
 from replicate.world.swarm import Outcome
 
 params, policy, config, world = refly_evaluation(sys.argv[1])
@@ -49,7 +49,4 @@ for name, values in (("x of the collision [m]", x), ("time of the collision [s]"
 if closing:
     print(f"closing speed of pairs ending together: median {np.median(closing):.2f} m/s "
           f"({len(closing)} drones)")
-edges = np.arange(0, config.length + 5, 5)
-counts, _ = np.histogram(x, edges)
-print("x of the collision [m]: " + ", ".join(f"{lo:g}-{hi:g}: {c}" for lo, hi, c
-                                            in zip(edges[:-1], edges[1:], counts)))
+print_x_histogram("x of the collision [m]", x, config.length)
