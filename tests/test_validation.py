@@ -104,3 +104,54 @@ def test_teacher_curriculum_ramps_the_density(tmp_path, curriculum_timesteps, de
     log = _RolloutLog(run, tmp_path, "f", [], 0.0, tqdm(disable=True))
     log.num_timesteps = decisions
     assert log.density_fraction() == pytest.approx(fraction)
+
+
+@pytest.mark.parametrize("interactions, rate", [
+    (0, 1e-3),            # starts at learning_rate_start
+    (50, 6.5e-4),         # falls linearly...
+    (100, 3e-4),          # ...to learning_rate at learning_rate_settle_timesteps
+    (400, 3e-4),          # and holds it to the end of the run
+])
+def test_teacher_learning_rate_settles(tmp_path, interactions, rate):
+    import yaml
+
+    from replicate.config import load_params
+    from replicate.training.ppo import learning_rate
+    from replicate.training.teacher import teacher_run
+
+    params = {"teacher": {"total_timesteps": 400, "learning_rate": 3e-4,
+                          "learning_rate_start": 1e-3, "learning_rate_settle_timesteps": 100}}
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
+    schedule = learning_rate(teacher_run(load_params(tmp_path / "params.yaml")))
+    # SB3 calls a schedule with progress_remaining = 1 - interactions / total_timesteps.
+    assert schedule(1 - interactions / 400) == pytest.approx(rate)
+
+
+def test_a_constant_learning_rate_reaches_sb3_as_a_number(tmp_path):
+    import yaml
+
+    from replicate.config import load_params
+    from replicate.training.ppo import learning_rate
+    from replicate.training.student import pretrain_run
+    from replicate.training.teacher import teacher_run
+
+    (tmp_path / "params.yaml").write_text(yaml.safe_dump(
+        {"teacher": {"learning_rate": 2e-4, "learning_rate_settle_timesteps": 0}}))
+    params = load_params(tmp_path / "params.yaml")
+    assert learning_rate(teacher_run(params)) == 2e-4
+    assert learning_rate(pretrain_run(params, 3.0)) == params.student_pretrain.learning_rate
+
+
+def test_a_resumed_run_keeps_its_learning_rate_schedule(tmp_path):
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    from replicate.training.ppo import SettlingRate
+
+    model = PPO("MlpPolicy", gym.make("Pendulum-v1"), n_steps=64, batch_size=64,
+                learning_rate=SettlingRate(1e-3, 3e-4, span=100, total=400), device="cpu")
+    model.save(tmp_path / "model.zip")
+    resumed = PPO.load(tmp_path / "model.zip", device="cpu")
+    assert resumed.lr_schedule(1.0) == pytest.approx(1e-3)
+    assert resumed.lr_schedule(0.875) == pytest.approx(6.5e-4)
+    assert resumed.lr_schedule(0.5) == pytest.approx(3e-4)

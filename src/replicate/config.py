@@ -94,7 +94,12 @@ class TeacherParams(Section):
     n_epochs: int = spec(5, 1)
     """PPO epochs per rollout (not in Table I)"""
     learning_rate: float = spec(3e-4, 0, open_low=True)
-    """Adam step size (Table I)"""
+    """Adam step size (Table I), held after the settling phase"""
+    learning_rate_start: float = spec(3e-4, 0, open_low=True)
+    """Adam step size at the first decision; falls linearly to learning_rate"""
+    learning_rate_settle_timesteps: int = spec(0, 0)
+    """decisions over which the step size falls to learning_rate (0: constant learning_rate);
+    at most total_timesteps"""
     gamma: float = spec(0.99, 0, 1)
     """discount per dt (Table I); a decision held control_steps x dt is discounted by
     gamma^control_steps, which keeps Table I's 2 s horizon"""
@@ -126,6 +131,9 @@ class TeacherParams(Section):
         if self.curriculum_timesteps > self.total_timesteps:
             raise ValueError(f"{name}.curriculum_timesteps must be in [0, {name}.total_timesteps = "
                              f"{self.total_timesteps:g}], got {self.curriculum_timesteps!r}")
+        if self.learning_rate_settle_timesteps > self.total_timesteps:
+            raise ValueError(f"{name}.learning_rate_settle_timesteps must be in [0, {name}.total_timesteps"
+                             f" = {self.total_timesteps:g}], got {self.learning_rate_settle_timesteps!r}")
 
 
 @dataclass

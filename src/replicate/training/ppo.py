@@ -39,7 +39,7 @@ class PPORun:
     n_epochs: int
     """epochs per rollout"""
     learning_rate: float
-    """Adam step size"""
+    """Adam step size (after the settling phase)"""
     net_arch: list[int]
     """policy MLP"""
     value_arch: list[int]
@@ -64,7 +64,38 @@ class PPORun:
     """density fraction at the start of the curriculum"""
     reward_clip: float = 10.0
     """VecNormalize clips normalised rewards to +-this (SB3's default 10)"""
+    learning_rate_start: float | None = None
+    """Adam step size at the first interaction (None: constant learning_rate)"""
+    learning_rate_settle_timesteps: int = 0
+    """interactions over which the step size falls linearly from learning_rate_start to
+    learning_rate"""
     extra_meta: dict = field(default_factory=dict)
+
+
+@dataclass
+class SettlingRate:
+    """Adam step size falling linearly from ``start`` to ``end`` over the first ``span``
+    interactions of a ``total``-interaction run, then held at ``end`` (an SB3 schedule)."""
+
+    start: float
+    end: float
+    span: int
+    total: int
+
+    def __call__(self, progress_remaining: float) -> float:
+        # SB3 passes 1 - interactions / total, also when a run resumes (its total is the run's).
+        done = (1.0 - progress_remaining) * self.total
+        if done >= self.span:
+            return self.end
+        return self.start + (self.end - self.start) * done / self.span
+
+
+def learning_rate(run: PPORun) -> float | SettlingRate:
+    """The step size SB3 is given: ``run.learning_rate``, or its settling schedule."""
+    if run.learning_rate_start is None or run.learning_rate_settle_timesteps <= 0:
+        return run.learning_rate
+    return SettlingRate(run.learning_rate_start, run.learning_rate,
+                        run.learning_rate_settle_timesteps, run.total_timesteps)
 
 
 class _RolloutLog(BaseCallback):
@@ -152,7 +183,7 @@ def make_ppo(run: PPORun, env: SwarmVecEnv) -> PPO:
     """
     venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
     return PPO(
-        "MlpPolicy", venv, learning_rate=run.learning_rate, n_steps=run.n_steps,
+        "MlpPolicy", venv, learning_rate=learning_rate(run), n_steps=run.n_steps,
         batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,
         gae_lambda=run.gae_lambda, clip_range=run.clip_range, ent_coef=run.ent_coef,
         vf_coef=run.vf_coef, seed=run.seed, device="cpu",

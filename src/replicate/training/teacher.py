@@ -22,7 +22,9 @@ def teacher_run(params: Params) -> PPORun:
         clip_range=t.clip_range, ent_coef=t.ent_coef, vf_coef=t.vf_coef, net_arch=t.net_arch,
         value_arch=t.net_arch, checkpoint_every=t.checkpoint_every, seed=params.seed,
         log_std_init=t.log_std_init, curriculum_timesteps=t.curriculum_timesteps,
-        curriculum_start=t.curriculum_start, reward_clip=t.reward_clip)
+        curriculum_start=t.curriculum_start, reward_clip=t.reward_clip,
+        learning_rate_start=t.learning_rate_start,
+        learning_rate_settle_timesteps=t.learning_rate_settle_timesteps)
 
 
 def train_teacher(params: Params, config: WorldConfig, forests: Forests, checkpoint,
