@@ -21,6 +21,8 @@ teacher:
   batch_size: 500
   n_epochs: 1
   learning_rate: 0.0003
+  learning_rate_start: 0.001
+  learning_rate_settle_timesteps: 1000
   gamma: 0.99
   gae_lambda: 0.95
   clip_range: 0.2
