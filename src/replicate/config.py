@@ -96,9 +96,9 @@ class TeacherParams(Section):
     learning_rate: float = spec(3e-4, 0, open_low=True)
     """Adam step size (Table I), held after the settling phase"""
     learning_rate_start: float = spec(3e-4, 0, open_low=True)
-    """Adam step size at the first decision; falls linearly to learning_rate"""
+    """Adam step size at the first decision; moves linearly to learning_rate"""
     learning_rate_settle_timesteps: int = spec(0, 0)
-    """decisions over which the step size falls to learning_rate (0: constant learning_rate);
+    """decisions over which the step size moves to learning_rate (0: constant learning_rate);
     at most total_timesteps"""
     gamma: float = spec(0.99, 0, 1)
     """discount per dt (Table I); a decision held control_steps x dt is discounted by

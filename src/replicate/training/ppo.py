@@ -67,14 +67,14 @@ class PPORun:
     learning_rate_start: float | None = None
     """Adam step size at the first interaction (None: constant learning_rate)"""
     learning_rate_settle_timesteps: int = 0
-    """interactions over which the step size falls linearly from learning_rate_start to
+    """interactions over which the step size moves linearly from learning_rate_start to
     learning_rate"""
     extra_meta: dict = field(default_factory=dict)
 
 
 @dataclass
 class SettlingRate:
-    """Adam step size falling linearly from ``start`` to ``end`` over the first ``span``
+    """Adam step size moving linearly from ``start`` to ``end`` over the first ``span``
     interactions of a ``total``-interaction run, then held at ``end`` (an SB3 schedule)."""
 
     start: float
