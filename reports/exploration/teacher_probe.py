@@ -3,13 +3,15 @@ overridden.
 
     python reports/exploration/teacher_probe.py 7 20000000 1 /tmp/lr_7 learning_rate=0.001
     python reports/exploration/teacher_probe.py 7 20000000 1 /tmp/mb_7 batch_size=3125
-    python reports/exploration/teacher_probe.py 7 20000000 2 /tmp/lrs_7 learning_rate=0.001 \
-        lr_settle=0.0003 lr_settle_timesteps=10000000
+    python reports/exploration/teacher_probe.py 7 20000000 2 /tmp/lrs_7 learning_rate_start=0.001 \
+        learning_rate=0.0003 learning_rate_settle_timesteps=10000000
 
-``lr_settle`` and ``lr_settle_timesteps`` make the learning rate fall linearly from
-``learning_rate`` to ``lr_settle`` over the first ``lr_settle_timesteps`` decisions, then hold it.
+The last makes the learning rate fall linearly from ``learning_rate_start`` to ``learning_rate``
+over the first ``learning_rate_settle_timesteps`` decisions, then hold it (the stage's
+``SettlingRate``; the probes of ``learning_rate/`` ran it as ``learning_rate=0.001 lr_settle=0.0003
+lr_settle_timesteps=10000000``, the same schedule written in this script before the stage had it).
 
-The learning rate is constant and the curriculum counts decisions, so a run stopped at M
+The learning rate (constant or settling) and the curriculum count decisions, so a run stopped at M
 decisions is the stage's first M with only the overridden fields changed: compare it with the
 shipped teacher's checkpoints (``net_width/teacher_<v>ms_256x256_<M>M.json``). Writes curve.csv,
 record.json, policy/ and eval.json to the folder (resumable).
@@ -30,17 +32,7 @@ params = load_params("params.yaml")
 run = teacher_run(params)
 overrides = dict(item.split("=") for item in sys.argv[5:])
 tag = "-".join(f"{k}={v}" for k, v in overrides.items())
-settle = {k: float(overrides.pop(k)) for k in ("lr_settle", "lr_settle_timesteps") if k in overrides}
 overrides = {k: type(getattr(run, k))(v) for k, v in overrides.items()}  # PPORun's int or float
 run = dataclasses.replace(run, total_timesteps=budget, **overrides)
-if settle:
-    start, end, span = run.learning_rate, settle["lr_settle"], settle["lr_settle_timesteps"]
-
-    def schedule(progress_remaining: float) -> float:
-        """SB3 passes 1 - decisions / total_timesteps."""
-        done = (1 - progress_remaining) * budget
-        return start + (end - start) * min(1.0, done / span)
-
-    run = dataclasses.replace(run, learning_rate=schedule)
 set_threads(threads)
 train_and_score(params, run, speed, out, f"teacher-probe-{tag}-{budget}")
