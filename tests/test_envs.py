@@ -64,6 +64,39 @@ def test_truncation_only_at_the_time_limit():
     assert not np.array_equal(env.world.centers, forest_before)  # a new forest was drawn
 
 
+def test_a_swarm_that_restarts_together_cuts_its_survivors_short():
+    env = SwarmVecEnv(WorldConfig(), generate_forests(WorldConfig(), 4, 0, Stream.TRAIN), 2,
+                      restart_together_share=0.5, seed=0)
+    env.reset()
+    # Drone 0 of each swarm climbs out through the ceiling; the others hover.
+    actions = np.zeros((2, 5, 3))
+    actions[:, 0, 2] = 1.0
+    for _ in range(200):
+        obs, reward, done, infos = env.step(actions.reshape(10, 3))
+        if done.any():
+            break
+    # Swarm 0 restarts as a whole: its ender has an outcome, its survivors are truncated.
+    assert done[:5].all()
+    assert infos[0]["outcome"] == "OUT_OF_MAP" and infos[0]["TimeLimit.truncated"] is False
+    for k in range(1, 5):
+        assert infos[k]["TimeLimit.truncated"] is True and "outcome" not in infos[k]
+        assert "terminal_observation" in infos[k]
+    assert env.world.steps[0] == 0
+    np.testing.assert_allclose(env.world.velocity[0], 0.0)
+    # Swarm 1 keeps the one-by-one rule: only its ender respawns, its clock runs on.
+    assert done[5] and not done[6:].any() and infos[5]["outcome"] == "OUT_OF_MAP"
+    assert all(infos[k] == {} for k in range(6, 10))
+    assert env.world.steps[1] > 0
+    np.testing.assert_allclose(env.world.velocity[1, 0], 0.0)
+
+
+@pytest.mark.parametrize("share", [-0.1, 1.1])
+def test_restart_together_share_outside_0_1_is_refused(share):
+    with pytest.raises(ValueError, match="restart_together_share must be in \\[0, 1\\]"):
+        SwarmVecEnv(WorldConfig(), generate_forests(WorldConfig(), 1, 0, Stream.TRAIN), 2,
+                    restart_together_share=share)
+
+
 def test_seed_makes_resets_reproducible():
     a, b = make_env("teacher"), make_env("teacher")
     a.seed(7)

@@ -110,6 +110,7 @@ def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
     ("teacher", "learning_rate_settle_timesteps", 10**9,
      r"teacher.learning_rate_settle_timesteps must be in \[0, teacher.total_timesteps"),
     ("teacher", "learning_rate_start", 0.0, r"teacher.learning_rate_start must be in \(0"),
+    ("teacher", "restart_together_share", 1.5, r"teacher.restart_together_share must be in \[0, 1\]"),
 ])
 def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
     params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())

@@ -123,6 +123,9 @@ class TeacherParams(Section):
     """share of the cylinders present when the curriculum starts"""
     reward_clip: float = spec(10.0, 0, open_low=True)
     """normalised rewards are clipped to +-this; at SB3's 10, -1000 and -450 both clip to -10"""
+    restart_together_share: float = spec(0.0, 0, 1)
+    """share of the training swarms that restart as a whole (new forest, new start) once any
+    drone ends, its other drones truncated; the rest restart drones one by one (0: all)"""
     checkpoint_every: int = spec(5, 1)
     """rollouts between checkpoints"""
 

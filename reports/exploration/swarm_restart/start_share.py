@@ -10,8 +10,7 @@ import sys
 
 import numpy as np
 
-from probe import TogetherVecEnv
-from replicate import paths
+from replicate import SwarmVecEnv, paths
 from replicate.cli import _worlds, set_threads
 from replicate.config import load_params
 from replicate.policies import load_policy
@@ -20,8 +19,8 @@ from replicate.world.forest import Forests
 set_threads(1)
 policy, speed, share = load_policy(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
 train_config, _ = _worlds(load_params("params.yaml"), speed)
-TogetherVecEnv.share = share
-env = TogetherVecEnv(train_config, Forests.load(paths.forests_file("train")), 50, "teacher", seed=1)
+env = SwarmVecEnv(train_config, Forests.load(paths.forests_file("train")), 50, "teacher", seed=1,
+                  restart_together_share=share)
 obs = env.reset()
 start, x, ends = 0, 0.0, 0
 for _ in range(400):

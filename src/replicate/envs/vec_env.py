@@ -36,22 +36,31 @@ class SwarmVecEnv(VecEnv):
     """Sub-env ``e * N + i`` is drone ``i`` of swarm ``e``; drones respawn as their episodes end.
 
     Each step returns, for a drone whose episode ended, ``info["terminal_observation"]``,
-    ``info["TimeLimit.truncated"]`` (True only when the swarm's time limit cut it short) and
-    ``info["outcome"]`` (an :class:`Outcome` name); the observation returned is then the one
-    after the respawn, as SB3 expects.
+    ``info["TimeLimit.truncated"]`` (True only when the swarm's time limit or restart cut it
+    short) and ``info["outcome"]`` (an :class:`Outcome` name); the observation returned is then
+    the one after the respawn, as SB3 expects. The first ``restart_together_share`` of the swarms
+    restart as a whole once any of their drones ends (:meth:`SwarmWorld.restart`); their drones
+    still flying end truncated (``TimeLimit.truncated``, no ``outcome``), so SB3 bootstraps their
+    value.
     """
 
     def __init__(self, config: WorldConfig, forests: Forests, n_envs: int = 50,
-                 observation: str = "teacher", seed: int | None = None):
+                 observation: str = "teacher", seed: int | None = None,
+                 restart_together_share: float = 0.0):
         """
         :param config: the world
         :param forests: the training forests to draw from
         :param n_envs: number of swarms (forests) stepped together
         :param observation: 'teacher' (privileged, 42) or 'student' (vision, 216)
         :param seed: seed of the resets
+        :param restart_together_share: share of the swarms, in [0, 1], that restart as a whole
         """
         check_observation_kind(observation)
+        if not 0.0 <= restart_together_share <= 1.0:
+            raise ValueError("restart_together_share must be in [0, 1], "
+                             f"got {restart_together_share!r}")
         self.world = SwarmWorld(config, forests, n_envs, seed=seed, respawn=True)
+        self.together = np.arange(n_envs) < round(restart_together_share * n_envs)
         self.kind = observation
         self.config = config
         self.render_mode = None
@@ -74,23 +83,25 @@ class SwarmVecEnv(VecEnv):
     def step_wait(self):
         world = self.world
         result = world.step(self._actions)
-        done = result.terminated | result.truncated
+        ended = result.terminated | result.truncated
         obs = self._observe()
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        flat_done = done.reshape(-1)
-        if flat_done.any():
+        done = ended.reshape(-1).copy()
+        if done.any():
+            cut = world.restart(ended, self.together).reshape(-1)
             outcome = result.outcome.reshape(-1)
-            truncated = result.truncated.reshape(-1)
-            for k in np.flatnonzero(flat_done):
+            truncated = result.truncated.reshape(-1) | cut
+            for k in np.flatnonzero(done | cut):
                 infos[k] = {"terminal_observation": obs[k].copy(),
-                            "TimeLimit.truncated": bool(truncated[k]),
-                            "outcome": Outcome(outcome[k]).name}
-            world.restart(done)
+                            "TimeLimit.truncated": bool(truncated[k])}
+                if done[k]:
+                    infos[k]["outcome"] = Outcome(outcome[k]).name
+            done |= cut
             # Only swarms with a respawned drone see anything new (o_swarm included).
-            envs = np.flatnonzero(done.any(axis=1))
+            envs = np.flatnonzero(ended.any(axis=1))
             n = world.n_drones
             obs.reshape(world.n_envs, n, -1)[envs] = world.observation(self.kind, envs)
-        return obs, result.reward.reshape(-1).astype(np.float32), flat_done, infos
+        return obs, result.reward.reshape(-1).astype(np.float32), done, infos
 
     def _observe(self) -> np.ndarray:
         return self.world.observation(self.kind).reshape(self.num_envs, -1)

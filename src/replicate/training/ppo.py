@@ -69,6 +69,8 @@ class PPORun:
     learning_rate_settle_timesteps: int = 0
     """interactions over which the step size moves linearly from learning_rate_start to
     learning_rate"""
+    restart_together_share: float = 0.0
+    """share of the training swarms that restart as a whole once any of their drones ends"""
     extra_meta: dict = field(default_factory=dict)
 
 
@@ -202,7 +204,8 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
     :param fingerprint: identifies the settings; a checkpoint with another one is discarded
     :return: policy, learning curve rows, record (interactions, wall time, stop reason)
     """
-    env = SwarmVecEnv(config, forests, run.n_envs, run.observation, seed=run.seed)
+    env = SwarmVecEnv(config, forests, run.n_envs, run.observation, seed=run.seed,
+                      restart_together_share=run.restart_together_share)
     state = _read_state(checkpoint)
     if state is not None and state["fingerprint"] == fingerprint:
         venv = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), VecMonitor(env))

@@ -24,7 +24,8 @@ def teacher_run(params: Params) -> PPORun:
         log_std_init=t.log_std_init, curriculum_timesteps=t.curriculum_timesteps,
         curriculum_start=t.curriculum_start, reward_clip=t.reward_clip,
         learning_rate_start=t.learning_rate_start,
-        learning_rate_settle_timesteps=t.learning_rate_settle_timesteps)
+        learning_rate_settle_timesteps=t.learning_rate_settle_timesteps,
+        restart_together_share=t.restart_together_share)
 
 
 def train_teacher(params: Params, config: WorldConfig, forests: Forests, checkpoint,

@@ -157,14 +157,23 @@ class SwarmWorld:
         self.alive[env_idx, drone_idx] = True
         self.update_closest(np.unique(env_idx))
 
-    def restart(self, ended: np.ndarray) -> None:
+    def restart(self, ended: np.ndarray, together: np.ndarray | None = None) -> np.ndarray:
         """Training's rule for ended episodes: the drones in ``ended`` go back to their start slots,
         and a swarm whose clock reached the time limit gets a new forest and a new start.
 
+        A swarm in ``together`` instead gets a new forest and a new start as soon as any of its
+        drones ends, so in training, as in evaluation, drones fly beside swarm-mates that started
+        with them; its drones still flying are cut short.
+
         :param ended: (E, N) mask of the drones whose episode ended in the last step
+        :param together: (E,) mask of the swarms that restart as a whole (None: none)
+        :return: (E, N) mask of the drones cut short (flying in a swarm that restarted)
         """
-        self.spawn(ended)
+        whole = ended.any(axis=1) & (False if together is None else together)
+        self.reset(whole)
+        self.spawn(ended & ~whole[:, None])
         self.reset(self.steps >= self.config.max_steps)
+        return whole[:, None] & ~ended
 
     def update_closest(self, envs=slice(None)) -> None:
         """Recompute the closest cylinders (o_obs) of the swarms ``envs`` after drones moved."""
