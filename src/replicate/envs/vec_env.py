@@ -86,17 +86,17 @@ class SwarmVecEnv(VecEnv):
         ended = result.terminated | result.truncated
         obs = self._observe()
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        done = ended.reshape(-1).copy()
+        done = ended.reshape(-1)
         if done.any():
             cut = world.restart(ended, self.together).reshape(-1)
+            done = done | cut
             outcome = result.outcome.reshape(-1)
             truncated = result.truncated.reshape(-1) | cut
-            for k in np.flatnonzero(done | cut):
+            for k in np.flatnonzero(done):
                 infos[k] = {"terminal_observation": obs[k].copy(),
                             "TimeLimit.truncated": bool(truncated[k])}
-                if done[k]:
+                if not cut[k]:
                     infos[k]["outcome"] = Outcome(outcome[k]).name
-            done |= cut
             # Only swarms with a respawned drone see anything new (o_swarm included).
             envs = np.flatnonzero(ended.any(axis=1))
             n = world.n_drones

@@ -25,9 +25,9 @@ def checkpoint(path: Path) -> tuple[float, float]:
     return json.loads(path.read_text())["interactions"] / 1e6, success(path)
 
 
+net_width = ROOT / "reports/exploration/net_width"
 fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), sharey=True)
 for ax, v in zip(axes, (3, 5, 7)):
-    net_width = ROOT / "reports/exploration/net_width"
     shipped = sorted(checkpoint(p) for p in net_width.glob(f"teacher_{v}ms_256x256_*M.json"))
     shipped.append((80.0, success(ROOT / f"reports/eval/teacher_{v}ms.json")))
     mixed = [checkpoint(HERE / f"teacher_{v}ms_20M.json"), (40.0, success(HERE / f"teacher_{v}ms_40M.json"))]
