@@ -123,6 +123,36 @@ def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
     assert not (tmp_path / "data").exists()
 
 
+def test_a_raised_budget_continues_the_run_and_a_lowered_one_starts_over(tmp_path):
+    params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())
+    params["teacher"].update(total_timesteps=3_000, n_envs=2, n_steps=100, batch_size=500,
+                             learning_rate_start=1e-3, learning_rate_settle_timesteps=2_000)
+    dest = git_copy(tmp_path, params)
+    run(["replicate", "forests"], dest)
+    curve_file = dest / "reports/curves/teacher_3ms.csv"
+
+    def teacher(total: int) -> tuple[str, dict, list[str]]:
+        params["teacher"]["total_timesteps"] = total
+        (dest / "params.yaml").write_text(yaml.safe_dump(params))
+        done = run(["replicate", "teacher", "--speed", "3"], dest)
+        record = json.loads((dest / "reports/training/teacher_3ms.json").read_text())
+        return done.stdout + done.stderr, record, curve_file.read_text().splitlines()
+
+    _, first, first_curve = teacher(3_000)
+    log, raised, raised_curve = teacher(6_000)
+    assert "resuming from 3,000" in log
+    assert (first["interactions"], raised["interactions"]) == (3_000, 6_000)
+    assert raised_curve[:len(first_curve)] == first_curve and len(raised_curve) > len(first_curve)
+    assert raised["wall_time_s"] >= first["wall_time_s"]
+    from stable_baselines3 import PPO
+    model = PPO.load(dest / ".checkpoints/teacher_3ms/model.zip", device="cpu")
+    # Halfway through the raised run 3,000 decisions are done, past the 2,000 that settle.
+    assert model.lr_schedule(0.5) == pytest.approx(3e-4)
+    log, lowered, lowered_curve = teacher(2_000)
+    assert "resuming" not in log and lowered["interactions"] == 2_000
+    assert len(lowered_curve) < len(first_curve)
+
+
 def test_killed_training_resumes_from_its_checkpoint(tmp_path):
     params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())
     params["teacher"].update(total_timesteps=8_000, n_envs=2, n_steps=100, batch_size=500)

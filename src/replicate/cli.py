@@ -34,6 +34,10 @@ def set_threads(n: int) -> None:
     torch.set_num_threads(n)
 
 
+# Left out of a PPO stage's checkpoint fingerprint, so that a raised budget resumes the run.
+_BUDGET = ("total_timesteps", "max_timesteps", "checkpoint_every")
+
+
 def _fingerprint(*parts) -> str:
     return hashlib.sha256(json.dumps(parts, sort_keys=True, default=vars).encode()).hexdigest()
 
@@ -72,8 +76,9 @@ def _train_ppo_stage(args, name: str, train_fn, section) -> None:
     _check_speed(args.speed)
     forests = Forests.load(paths.require(paths.forests_file("train"), "forests"))
     train_config, _ = _worlds(params, args.speed)
+    settings = {k: v for k, v in vars(section(params)).items() if k not in _BUDGET}
     fingerprint = _fingerprint(name, args.speed, params.seed, params.control_steps,
-                               vars(section(params)), vars(params.forests))
+                               settings, vars(params.forests))
     policy, curve, record = train_fn(params, train_config, forests,
                                      paths.checkpoint_dir(name, args.speed), fingerprint)
     paths.write_csv(paths.curve_file(name, args.speed), curve)

@@ -201,15 +201,19 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
     :param config: the world (speed included)
     :param forests: training forests
     :param checkpoint: folder of the resumable state
-    :param fingerprint: identifies the settings; a checkpoint with another one is discarded
+    :param fingerprint: identifies the settings but the budget; a checkpoint with another one,
+        or with more interactions than ``run.total_timesteps``, is discarded
     :return: policy, learning curve rows, record (interactions, wall time, stop reason)
     """
     env = SwarmVecEnv(config, forests, run.n_envs, run.observation, seed=run.seed,
                       restart_together_share=run.restart_together_share)
     state = _read_state(checkpoint)
-    if state is not None and state["fingerprint"] == fingerprint:
+    if (state is not None and state["fingerprint"] == fingerprint
+            and state["interactions"] <= run.total_timesteps):
         venv = VecNormalize.load(str(checkpoint / "vecnormalize.pkl"), VecMonitor(env))
-        model = PPO.load(checkpoint / "model.zip", env=venv, device="cpu")
+        # The schedule is rebuilt for this run's total: a raised budget continues the run.
+        model = PPO.load(checkpoint / "model.zip", env=venv, device="cpu",
+                         learning_rate=learning_rate(run))
         curve, wall_before = state["curve"], state["wall_time_s"]
         tqdm.write(f"{run.name}: resuming from {state['interactions']:,} interactions")
     else:
@@ -225,10 +229,11 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
         if remaining > 0 and not finished:
             model.learn(remaining, callback=log, reset_num_timesteps=False)
     wall_time = log.wall_time()
-    save_checkpoint(checkpoint, model, fingerprint, curve, wall_time, finished=True)
+    reached = bool(run.stop_mean_vx is not None and curve
+                   and curve[-1]["mean_vx"] >= run.stop_mean_vx)
+    # "finished" means the forward-flight test stopped the run; a spent budget may be raised.
+    save_checkpoint(checkpoint, model, fingerprint, curve, wall_time, finished=finished or reached)
 
-    reached = (run.stop_mean_vx is not None and curve
-               and curve[-1]["mean_vx"] >= run.stop_mean_vx)
     record = {"stage": run.name, "speed": config.speed, "interactions": int(model.num_timesteps),
               "wall_time_s": round(wall_time, 1), "torch_threads": torch.get_num_threads(),
               "stop_reason": "forward flight reached" if reached else "interaction budget"}
