@@ -32,7 +32,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   curriculum_timesteps: 10000000  # forests densify over the first 10 M decisions...
   curriculum_start: 0.1           # ...from 10 % of their cylinders
   reward_clip: 1000.0    # SB3: 10, which clips -1000 and -450 alike
-  restart_together_share: 0.0  # drones restart one by one; 0.5 was retrained at 40 M (README)
+  restart_together_share: 0.5  # half the swarms restart as a whole once a drone ends (README)
   checkpoint_every: 5
 
 student_pretrain:

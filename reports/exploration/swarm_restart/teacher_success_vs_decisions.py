@@ -1,7 +1,8 @@
-"""Evaluation success of the teachers against decisions: drones restarting one by one (the shipped
-run's checkpoints) and half the swarms restarting together (this run), one panel per speed.
+"""Evaluation success of the teachers against decisions: drones restarting one by one (the run
+shipped until the mixed world, its checkpoints) and half the swarms restarting together (the run
+of 40 M decisions continued to 80 M), one panel per speed.
 
-    python reports/exploration/swarm_restart/pipeline_40M/plot.py
+    python reports/exploration/swarm_restart/plot.py
 """
 
 import json
@@ -13,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = Path(__file__).parent
-ROOT = HERE.parents[3]
+NET_WIDTH = HERE.parent / "net_width"
 
 
 def success(path: Path) -> float:
@@ -25,13 +26,15 @@ def checkpoint(path: Path) -> tuple[float, float]:
     return json.loads(path.read_text())["interactions"] / 1e6, success(path)
 
 
-net_width = ROOT / "reports/exploration/net_width"
 fig, axes = plt.subplots(1, 3, figsize=(11, 3.4), sharey=True)
 for ax, v in zip(axes, (3, 5, 7)):
-    shipped = sorted(checkpoint(p) for p in net_width.glob(f"teacher_{v}ms_256x256_*M.json"))
-    shipped.append((80.0, success(ROOT / f"reports/eval/teacher_{v}ms.json")))
-    mixed = [checkpoint(HERE / f"teacher_{v}ms_20M.json"), (40.0, success(HERE / f"teacher_{v}ms_40M.json"))]
-    ax.plot(*zip(*shipped), "o-", label="drones restart one by one (shipped)")
+    one_by_one = sorted(checkpoint(p) for p in NET_WIDTH.glob(f"teacher_{v}ms_256x256_*M.json"))
+    one_by_one.append((80.0, success(HERE / f"one_by_one_80M/teacher_{v}ms.json")))
+    mixed = [checkpoint(HERE / f"pipeline_40M/teacher_{v}ms_20M.json"),
+             (40.0, success(HERE / f"pipeline_40M/teacher_{v}ms_40M.json")),
+             *(checkpoint(HERE / f"pipeline_80M/teacher_{v}ms_{m}M.json") for m in (50, 65)),
+             (80.0, success(HERE / f"pipeline_80M/teacher_{v}ms_80M.json"))]
+    ax.plot(*zip(*one_by_one), "o-", label="drones restart one by one")
     ax.plot(*zip(*mixed), "s-", label="half the swarms restart together")
     ax.set(title=f"teacher {v} m/s", xlabel="decisions [M]", xlim=(0, 85))
     ax.grid(alpha=0.3)
