@@ -2,7 +2,7 @@
 shipped until the mixed world, its checkpoints) and half the swarms restarting together (the run
 of 40 M decisions continued to 80 M), one panel per speed.
 
-    python reports/exploration/swarm_restart/plot.py
+    python reports/exploration/swarm_restart/teacher_success_vs_decisions.py
 """
 
 import json
