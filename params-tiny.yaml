@@ -23,6 +23,7 @@ teacher:
   learning_rate: 0.0003
   learning_rate_start: 0.001
   learning_rate_settle_timesteps: 1000
+  learning_rate_decay_timesteps: 500
   restart_together_share: 0.5   # one of the two swarms restarts whole
   gamma: 0.99
   gae_lambda: 0.95

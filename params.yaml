@@ -14,7 +14,7 @@ forests:
   density: 0.04      # pinned (the paper is silent)
 
 teacher:             # Table I where it works; the deviations are measured in the README
-  total_timesteps: 80000000   # policy decisions (each held 5 x dt): 60 min alone on 2 cores
+  total_timesteps: 100000000  # policy decisions (each held 5 x dt): 75 min alone on 2 cores
   n_envs: 50
   n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
   batch_size: 6250   # Table I: 50,000
@@ -22,6 +22,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   learning_rate: 0.0003
   learning_rate_start: 0.0003        # = learning_rate: constant (a 1e-3 start settling over
   learning_rate_settle_timesteps: 0  # 10 M decisions was probed, README)
+  learning_rate_decay_timesteps: 20000000  # the last 20 M decisions anneal it linearly to 0
   gamma: 0.99        # Table I, per dt = 0.02 s: a 2 s horizon (0.99^5 per 5-dt decision)
   gae_lambda: 0.95   # Table I, per dt (0.95^5 = 0.774 per decision)
   clip_range: 0.2

@@ -109,6 +109,9 @@ def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
      r"teacher.curriculum_timesteps must be in \[0, teacher.total_timesteps"),
     ("teacher", "learning_rate_settle_timesteps", 10**9,
      r"teacher.learning_rate_settle_timesteps must be in \[0, teacher.total_timesteps"),
+    ("teacher", "learning_rate_decay_timesteps", 1_500,
+     r"teacher.learning_rate_decay_timesteps must be in \[0, teacher.total_timesteps - "
+     r"teacher.learning_rate_settle_timesteps = 1000\]"),
     ("teacher", "learning_rate_start", 0.0, r"teacher.learning_rate_start must be in \(0"),
     ("teacher", "restart_together_share", 1.5, r"teacher.restart_together_share must be in \[0, 1\]"),
 ])
@@ -126,7 +129,8 @@ def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
 def test_a_raised_budget_continues_the_run_and_a_lowered_one_starts_over(tmp_path):
     params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())
     params["teacher"].update(total_timesteps=3_000, n_envs=2, n_steps=100, batch_size=500,
-                             learning_rate_start=1e-3, learning_rate_settle_timesteps=2_000)
+                             learning_rate_start=1e-3, learning_rate_settle_timesteps=2_000,
+                             learning_rate_decay_timesteps=1_000)
     dest = git_copy(tmp_path, params)
     run(["replicate", "forests"], dest)
     curve_file = dest / "reports/curves/teacher_3ms.csv"
@@ -148,6 +152,9 @@ def test_a_raised_budget_continues_the_run_and_a_lowered_one_starts_over(tmp_pat
     model = PPO.load(dest / ".checkpoints/teacher_3ms/model.zip", device="cpu")
     # Halfway through the raised run 3,000 decisions are done, past the 2,000 that settle.
     assert model.lr_schedule(0.5) == pytest.approx(3e-4)
+    # ...and the decay spans the raised run's last 1,000: 500 of them are left at 5,500.
+    assert model.lr_schedule(500 / 6_000) == pytest.approx(1.5e-4)
+    params["teacher"]["learning_rate_decay_timesteps"] = 0
     log, lowered, lowered_curve = teacher(2_000)
     assert "resuming" not in log and lowered["interactions"] == 2_000
     assert len(lowered_curve) < len(first_curve)

@@ -100,6 +100,9 @@ class TeacherParams(Section):
     learning_rate_settle_timesteps: int = spec(0, 0)
     """decisions over which the step size moves to learning_rate (0: constant learning_rate);
     at most total_timesteps"""
+    learning_rate_decay_timesteps: int = spec(0, 0)
+    """last decisions of the run over which the step size falls linearly to 0 (0: none); the
+    settling and the decay together at most total_timesteps"""
     gamma: float = spec(0.99, 0, 1)
     """discount per dt (Table I); a decision held control_steps x dt is discounted by
     gamma^control_steps, which keeps Table I's 2 s horizon"""
@@ -137,6 +140,11 @@ class TeacherParams(Section):
         if self.learning_rate_settle_timesteps > self.total_timesteps:
             raise ValueError(f"{name}.learning_rate_settle_timesteps must be in [0, {name}.total_timesteps"
                              f" = {self.total_timesteps:g}], got {self.learning_rate_settle_timesteps!r}")
+        room = self.total_timesteps - self.learning_rate_settle_timesteps
+        if self.learning_rate_decay_timesteps > room:
+            raise ValueError(f"{name}.learning_rate_decay_timesteps must be in [0, {name}.total_timesteps"
+                             f" - {name}.learning_rate_settle_timesteps = {room:g}], got "
+                             f"{self.learning_rate_decay_timesteps!r}")
 
 
 @dataclass

@@ -1,6 +1,7 @@
 """Evaluation success of the teachers against decisions: drones restarting one by one (the run
-shipped until the mixed world, its checkpoints) and half the swarms restarting together (the run
-of 40 M decisions continued to 80 M), one panel per speed.
+shipped until the mixed world, its checkpoints), half the swarms restarting together (the run
+of 40 M decisions continued to 80 M), and that run continued to 100 M with Adam's step size
+annealed linearly to 0 over the last 20 M (``../lr_anneal/``), one panel per speed.
 
     python reports/exploration/swarm_restart/teacher_success_vs_decisions.py
 """
@@ -15,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = Path(__file__).parent
 NET_WIDTH = HERE.parent / "net_width"
+ANNEAL = HERE.parent / "lr_anneal"
 
 
 def success(path: Path) -> float:
@@ -34,9 +36,12 @@ for ax, v in zip(axes, (3, 5, 7)):
              (40.0, success(HERE / f"pipeline_40M/teacher_{v}ms_40M.json")),
              *(checkpoint(HERE / f"pipeline_80M/teacher_{v}ms_{m}M.json") for m in (50, 65)),
              (80.0, success(HERE / f"pipeline_80M/teacher_{v}ms_80M.json"))]
+    annealed = [mixed[-1], checkpoint(ANNEAL / f"checkpoints/teacher_{v}ms_90M.json"),
+                (100.0, success(ANNEAL / f"annealed_100M/teacher_{v}ms.json"))]
     ax.plot(*zip(*one_by_one), "o-", label="drones restart one by one")
     ax.plot(*zip(*mixed), "s-", label="half the swarms restart together")
-    ax.set(title=f"teacher {v} m/s", xlabel="decisions [M]", xlim=(0, 85))
+    ax.plot(*zip(*annealed), "^--", label="... step size annealed to 0 over 80-100 M")
+    ax.set(title=f"teacher {v} m/s", xlabel="decisions [M]", xlim=(0, 105))
     ax.grid(alpha=0.3)
 axes[0].set_ylabel("evaluation success [%]")
 axes[0].legend(fontsize=8, loc="lower right")

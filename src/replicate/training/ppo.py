@@ -69,35 +69,44 @@ class PPORun:
     learning_rate_settle_timesteps: int = 0
     """interactions over which the step size moves linearly from learning_rate_start to
     learning_rate"""
+    learning_rate_decay_timesteps: int = 0
+    """last interactions of the run over which the step size falls linearly to 0 (0: none)"""
     restart_together_share: float = 0.0
     """share of the training swarms that restart as a whole once any of their drones ends"""
     extra_meta: dict = field(default_factory=dict)
 
 
 @dataclass
-class SettlingRate:
-    """Adam step size moving linearly from ``start`` to ``end`` over the first ``span``
-    interactions of a ``total``-interaction run, then held at ``end`` (an SB3 schedule)."""
+class StepSizeSchedule:
+    """Adam step size over a ``total``-interaction run (an SB3 schedule): linear from ``start``
+    to ``rate`` over the first ``settle`` interactions, held, then linear to 0 over the last
+    ``decay``."""
 
     start: float
-    end: float
-    span: int
+    rate: float
+    settle: int
+    decay: int
     total: int
 
     def __call__(self, progress_remaining: float) -> float:
         # SB3 passes 1 - interactions / total, also when a run resumes (its total is the run's).
         done = (1.0 - progress_remaining) * self.total
-        if done >= self.span:
-            return self.end
-        return self.start + (self.end - self.start) * done / self.span
+        if done < self.settle:
+            return self.start + (self.rate - self.start) * done / self.settle
+        left = self.total - done
+        if left < self.decay:
+            return self.rate * max(left, 0.0) / self.decay
+        return self.rate
 
 
-def learning_rate(run: PPORun) -> float | SettlingRate:
-    """The step size SB3 is given: ``run.learning_rate``, or its settling schedule."""
-    if run.learning_rate_start is None or run.learning_rate_settle_timesteps <= 0:
+def learning_rate(run: PPORun) -> float | StepSizeSchedule:
+    """The step size SB3 is given: ``run.learning_rate``, or its schedule."""
+    settle = run.learning_rate_settle_timesteps if run.learning_rate_start is not None else 0
+    if settle <= 0 and run.learning_rate_decay_timesteps <= 0:
         return run.learning_rate
-    return SettlingRate(run.learning_rate_start, run.learning_rate,
-                        run.learning_rate_settle_timesteps, run.total_timesteps)
+    start = run.learning_rate_start if settle > 0 else run.learning_rate
+    return StepSizeSchedule(start, run.learning_rate, settle, run.learning_rate_decay_timesteps,
+                            run.total_timesteps)
 
 
 class _RolloutLog(BaseCallback):

@@ -25,6 +25,7 @@ def teacher_run(params: Params) -> PPORun:
         curriculum_start=t.curriculum_start, reward_clip=t.reward_clip,
         learning_rate_start=t.learning_rate_start,
         learning_rate_settle_timesteps=t.learning_rate_settle_timesteps,
+        learning_rate_decay_timesteps=t.learning_rate_decay_timesteps,
         restart_together_share=t.restart_together_share)
 
 
