@@ -20,7 +20,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   batch_size: 6250   # Table I: 50,000
   n_epochs: 5
   learning_rate: 0.0003
-  learning_rate_start: 0.0003        # = learning_rate: constant (a 1e-3 start settling over
+  learning_rate_start: 0.0003        # = learning_rate: no settling (a 1e-3 start settling over
   learning_rate_settle_timesteps: 0  # 10 M decisions was probed, README)
   learning_rate_decay_timesteps: 20000000  # the last 20 M decisions anneal it linearly to 0
   gamma: 0.99        # Table I, per dt = 0.02 s: a 2 s horizon (0.99^5 per 5-dt decision)

@@ -8,8 +8,10 @@ overridden.
 
 The last makes the learning rate fall linearly from ``learning_rate_start`` to ``learning_rate``
 over the first ``learning_rate_settle_timesteps`` decisions, then hold it (the stage's
-``StepSizeSchedule``; the probes of ``learning_rate/`` ran it as ``learning_rate=0.001 lr_settle=0.0003
-lr_settle_timesteps=10000000``, the same schedule written in this script before the stage had it).
+``StepSizeSchedule``; the probes of ``learning_rate/`` ran it as ``learning_rate=0.001
+lr_settle=0.0003 lr_settle_timesteps=10000000``, the same schedule written in this script before
+the stage had it). ``learning_rate_decay_timesteps=N`` makes it fall linearly to 0 over the run's
+last N decisions (``lr_anneal/``).
 
 The learning rate (constant or settling) and the curriculum count decisions, so a run stopped at M
 decisions is the stage's first M with only the overridden fields changed: compare it with the
