@@ -106,16 +106,19 @@ def test_teacher_curriculum_ramps_the_density(tmp_path, curriculum_timesteps, de
     assert log.density_fraction() == pytest.approx(fraction)
 
 
-@pytest.mark.parametrize("decay, interactions, rate", [
-    (0, 0, 1e-3),            # starts at learning_rate_start
-    (0, 50, 6.5e-4),         # falls linearly...
-    (0, 100, 3e-4),          # ...to learning_rate at learning_rate_settle_timesteps
-    (0, 400, 3e-4),          # and holds it to the end of the run
-    (200, 200, 3e-4),        # with a decay over the last 200, held until they start...
-    (200, 300, 1.5e-4),      # ...then falls linearly...
-    (200, 400, 0.0),         # ...to 0 at the end of the run
+@pytest.mark.parametrize("settle, decay, interactions, rate", [
+    (100, 0, 0, 1e-3),            # starts at learning_rate_start
+    (100, 0, 50, 6.5e-4),         # falls linearly...
+    (100, 0, 100, 3e-4),          # ...to learning_rate at learning_rate_settle_timesteps
+    (100, 0, 400, 3e-4),          # and holds it to the end of the run
+    (100, 200, 200, 3e-4),        # with a decay over the last 200, held until they start...
+    (100, 200, 300, 1.5e-4),      # ...then falls linearly...
+    (100, 200, 400, 0.0),         # ...to 0 at the end of the run
+    (0, 100, 0, 3e-4),            # a decay alone starts from learning_rate, not _start...
+    (0, 100, 300, 3e-4),
+    (0, 100, 350, 1.5e-4),        # ...and falls over the last 100
 ])
-def test_teacher_learning_rate_schedule(tmp_path, decay, interactions, rate):
+def test_teacher_learning_rate_schedule(tmp_path, settle, decay, interactions, rate):
     import yaml
 
     from replicate.config import load_params
@@ -123,26 +126,12 @@ def test_teacher_learning_rate_schedule(tmp_path, decay, interactions, rate):
     from replicate.training.teacher import teacher_run
 
     params = {"teacher": {"total_timesteps": 400, "learning_rate": 3e-4,
-                          "learning_rate_start": 1e-3, "learning_rate_settle_timesteps": 100,
+                          "learning_rate_start": 1e-3, "learning_rate_settle_timesteps": settle,
                           "learning_rate_decay_timesteps": decay}}
     (tmp_path / "params.yaml").write_text(yaml.safe_dump(params))
     schedule = learning_rate(teacher_run(load_params(tmp_path / "params.yaml")))
     # SB3 calls a schedule with progress_remaining = 1 - interactions / total_timesteps.
     assert schedule(1 - interactions / 400) == pytest.approx(rate)
-
-
-def test_a_decay_alone_starts_from_learning_rate(tmp_path):
-    import yaml
-
-    from replicate.config import load_params
-    from replicate.training.ppo import learning_rate
-    from replicate.training.teacher import teacher_run
-
-    (tmp_path / "params.yaml").write_text(yaml.safe_dump(
-        {"teacher": {"total_timesteps": 400, "learning_rate": 3e-4, "learning_rate_start": 1e-3,
-                     "learning_rate_settle_timesteps": 0, "learning_rate_decay_timesteps": 100}}))
-    schedule = learning_rate(teacher_run(load_params(tmp_path / "params.yaml")))
-    assert [schedule(1 - n / 400) for n in (0, 300, 350)] == pytest.approx([3e-4, 3e-4, 1.5e-4])
 
 
 def test_a_constant_learning_rate_reaches_sb3_as_a_number(tmp_path):
