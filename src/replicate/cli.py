@@ -42,6 +42,20 @@ def _fingerprint(*parts) -> str:
     return hashlib.sha256(json.dumps(parts, sort_keys=True, default=vars).encode()).hexdigest()
 
 
+def ppo_stage_fingerprint(params: Params, name: str, speed: float, section) -> str:
+    """The checkpoint fingerprint of PPO stage ``name``@``speed``, whose settings are ``section``.
+
+    :param params: the pipeline's params
+    :param name: stage name (teacher, student_pretrain)
+    :param speed: target speed
+    :param section: that stage's params section; its budget fields are left out
+    :return: a hex digest
+    """
+    settings = {k: v for k, v in vars(section).items() if k not in _BUDGET}
+    return _fingerprint(name, speed, params.seed, params.control_steps, settings,
+                        vars(params.forests))
+
+
 def _worlds(params: Params, speed: float):
     from replicate.world.config import WorldConfig
 
@@ -76,9 +90,7 @@ def _train_ppo_stage(args, name: str, train_fn, section) -> None:
     _check_speed(args.speed)
     forests = Forests.load(paths.require(paths.forests_file("train"), "forests"))
     train_config, _ = _worlds(params, args.speed)
-    settings = {k: v for k, v in vars(section(params)).items() if k not in _BUDGET}
-    fingerprint = _fingerprint(name, args.speed, params.seed, params.control_steps,
-                               settings, vars(params.forests))
+    fingerprint = ppo_stage_fingerprint(params, name, args.speed, section(params))
     policy, curve, record = train_fn(params, train_config, forests,
                                      paths.checkpoint_dir(name, args.speed), fingerprint)
     paths.write_csv(paths.curve_file(name, args.speed), curve)

@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 
 from replicate import paths
-from replicate.cli import _BUDGET, _fingerprint
+from replicate.cli import ppo_stage_fingerprint
 from replicate.config import load_params
 from replicate.training.ppo import learning_rate
 from replicate.training.teacher import teacher_run
@@ -42,9 +42,7 @@ for t in range(0, done, 250_000):  # the step size SB3 used at decision t, in bo
     if abs(a - b) > 1e-12 * max(a, b):
         raise SystemExit(f"step sizes differ at {t:,} decisions: {a} against {b}")
 
-settings = {k: v for k, v in vars(params.teacher).items() if k not in _BUDGET}
-fingerprint = _fingerprint("teacher", speed, params.seed, params.control_steps, settings,
-                           vars(params.forests))
+fingerprint = ppo_stage_fingerprint(params, "teacher", speed, params.teacher)
 target = paths.checkpoint_dir("teacher", speed)
 if target.exists():
     shutil.rmtree(target)
