@@ -18,10 +18,10 @@ teacher:             # Table I where it works; the deviations are measured in th
   n_envs: 50
   n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
   batch_size: 6250   # Table I: 50,000
-  n_epochs: 5
+  n_epochs: 3        # 5 was 1.5x slower for no gain (README)
   learning_rate: 0.0003
-  learning_rate_start: 0.0003        # = learning_rate: no settling (a 1e-3 start settling over
-  learning_rate_settle_timesteps: 0  # 10 M decisions was probed, README)
+  learning_rate_start: 0.001                # Adam's step falls from 1e-3 to 3e-4...
+  learning_rate_settle_timesteps: 10000000  # ...while the forests densify (README)
   learning_rate_decay_timesteps: 20000000  # the last 20 M decisions anneal it linearly to 0
   gamma: 0.99        # Table I, per dt = 0.02 s: a 2 s horizon (0.99^5 per 5-dt decision)
   gae_lambda: 0.95   # Table I, per dt (0.95^5 = 0.774 per decision)
