@@ -14,7 +14,7 @@ forests:
   density: 0.04      # pinned (the paper is silent)
 
 teacher:             # Table I where it works; the deviations are measured in the README
-  total_timesteps: 100000000  # policy decisions (each held 5 x dt): 80 min alone on 2 cores
+  total_timesteps: 100000000  # policy decisions (each held 5 x dt); wall times in the README
   n_envs: 50
   n_steps: 100       # Table I: 500; shorter rollouts give 5x more updates per sample budget
   batch_size: 6250   # Table I: 50,000
