@@ -42,6 +42,8 @@ for ax, v in zip(axes, (3, 5, 7)):
              (80.0, success(HERE / f"pipeline_80M/teacher_{v}ms_80M.json"))]
     annealed = [mixed[-1], checkpoint(ANNEAL / f"checkpoints/teacher_{v}ms_90M.json"),
                 (100.0, success(ANNEAL / f"annealed_100M/teacher_{v}ms.json"))]
+    # The checkpoints' scores carry their decision counts (names like 31.6M); the 100 M score is
+    # `replicate evaluate`'s output, which has none, so it is added by name.
     shipped = [(20.0, success(EPOCHS / f"epochs3_20M/eval_ep3lrs_{v}.json")),
                *sorted(checkpoint(p) for p in (EPOCHS / "retraining/scores").glob(f"teacher_{v}ms_*.*M.json")),
                (100.0, success(EPOCHS / f"retraining/scores/teacher_{v}ms_100M.json"))]

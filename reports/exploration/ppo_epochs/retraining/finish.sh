@@ -3,7 +3,8 @@
 # speeds side by side on 1 torch thread apiece (as main's were), recorded as the pipeline's
 # stages; then DVC runs everything after them (evaluate, density, table2, figures), and the
 # shipped policies are scored on fresh forests. Every step resumes from its checkpoints.
-# Usage, in a clone of main with this folder's params.yaml and checkpoints in place (README):
+# Usage, in a clone of main with this folder's params.yaml in place and the teachers' checkpoints
+# (this folder's checkpoints/ as of commit 4b8d106) in .checkpoints/ (README):
 #   bash reports/exploration/ppo_epochs/retraining/finish.sh
 set -euo pipefail
 cd "$(dirname "$0")/../../../.."
