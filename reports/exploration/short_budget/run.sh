@@ -6,9 +6,9 @@
 # The three side by side on 1 torch thread each, in a clone of main; then each teacher is scored on
 # the evaluation forests (evaluate@v's seed) and on fresh forests (seeds 1001, 1002); then the students
 # (DAgger from each short teacher, 3 and 5 m/s side by side, 7 m/s alone on 2 threads), scored the same way.
-# Usage, from main's root: bash reports/exploration/short_budget/run.sh [clone folder]
+# Usage: bash reports/exploration/short_budget/run.sh [clone folder]
 set -euo pipefail
-main=$(pwd)
+main=$(cd "$(dirname "$0")/../../.." && pwd)
 here=reports/exploration/short_budget
 clone=${1:-/tmp/short_budget}
 git clone -q "$main" "$clone"
@@ -25,9 +25,9 @@ tag() { [ "$1" = 7 ] && echo 66M || echo 52M; }  # the budget of speed $1
 budget() { sed -e 's/^threads: 2 /threads: 1 /' -e "s/^  total_timesteps: 100000000 /  total_timesteps: $1 /" params.yaml; }
 budget 52000000 > params-52M.yaml
 budget 66000000 > params-66M.yaml
-replicate --params params-52M.yaml teacher --speed 3 > teacher_3.log 2>&1 &
-replicate --params params-52M.yaml teacher --speed 5 > teacher_5.log 2>&1 &
-replicate --params params-66M.yaml teacher --speed 7 > teacher_7.log 2>&1 &
+for v in 3 5 7; do
+  replicate --params "params-$(tag "$v").yaml" teacher --speed "$v" > "teacher_$v.log" 2>&1 &
+done
 wait
 # Score policy $1 (teacher or student) at speed $2: the evaluation forests, then fresh ones.
 score() {
@@ -44,8 +44,9 @@ for v in 3 5 7; do
   cp "reports/training/teacher_${v}ms.json" "$main/$here/scores/record_teacher_${v}ms_$(tag "$v").json"
 done
 # Students: DAgger from each short teacher and the shipped pre-trained student.
-replicate --params params-52M.yaml dagger --speed 3 > dagger_3.log 2>&1 &
-replicate --params params-52M.yaml dagger --speed 5 > dagger_5.log 2>&1 &
+for v in 3 5; do
+  replicate --params "params-$(tag "$v").yaml" dagger --speed "$v" > "dagger_$v.log" 2>&1 &
+done
 wait
 sed 's/^threads: 1 /threads: 2 /' params-66M.yaml > params-66M-2threads.yaml
 replicate --params params-66M-2threads.yaml dagger --speed 7 > dagger_7.log 2>&1
