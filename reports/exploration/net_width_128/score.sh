@@ -8,9 +8,4 @@ v=$1 scores=$2
 until [ "reports/training/teacher_${v}ms.json" -nt params-w128.yaml ] \
   && ! pgrep -f "teacher --speed $v\$" > /dev/null; do sleep 30; done
 cp "reports/training/teacher_${v}ms.json" "$scores/record_teacher_${v}ms.json"
-replicate evaluate --policy "data/models/teacher_${v}ms" --speed "$v" --episodes 100 --seed 0 \
-  --forests data/forests/evaluation.npz --threads 1 --out "$scores/teacher_${v}ms_100M.json"
-for seed in 1001 1002; do
-  replicate evaluate --policy "data/models/teacher_${v}ms" --speed "$v" --episodes 100 --seed "$seed" \
-    --threads 1 --out "$scores/teacher_${v}ms_100M_seed$seed.json"
-done
+bash "$(dirname "$0")/../evaluate_fresh.sh" "data/models/teacher_${v}ms" "$v" "$scores/teacher_${v}ms_100M"

@@ -42,8 +42,9 @@ for column, v in enumerate((3, 5, 7)):
                      EPOCHS / f"retraining/scores/teacher_{v}ms_100M.json", load(RECORDS / f"teacher_{v}ms.json"))
     shipped.insert(0, (20.0, first["wall_time_s"] / 3600,
                        100 * load(EPOCHS / f"epochs3_20M/eval_ep3lrs_{v}.json")["success_rate"]))
-    m = 66 if v == 7 else 52
-    short = points([], SHORT / f"teacher_{v}ms_{m}M.json", load(SHORT / f"record_teacher_{v}ms_{m}M.json"))
+    budget = 66 if v == 7 else 52
+    short = points([], SHORT / f"teacher_{v}ms_{budget}M.json",
+                   load(SHORT / f"record_teacher_{v}ms_{budget}M.json"))
     record = HERE / f"scores/record_teacher_{v}ms.json"
     marks = [HERE / f"scores/teacher_{v}ms_{m}M.json" for m in (20, 40, 50, 65, 80)]
     narrow = points([p for p in marks if p.exists()],

@@ -31,13 +31,7 @@ done
 wait
 # Score policy $1 (teacher or student) at speed $2: the evaluation forests, then fresh ones.
 score() {
-  local m; m=$(tag "$2")
-  replicate evaluate --policy "data/models/$1_$2ms" --speed "$2" --episodes 100 --seed 0 \
-    --forests data/forests/evaluation.npz --threads 1 --out "$main/$here/scores/$1_$2ms_$m.json"
-  for seed in 1001 1002; do
-    replicate evaluate --policy "data/models/$1_$2ms" --speed "$2" --episodes 100 --seed "$seed" \
-      --threads 1 --out "$main/$here/scores/$1_$2ms_${m}_seed$seed.json"
-  done
+  bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/$1_$2ms" "$2" "$main/$here/scores/$1_$2ms_$(tag "$2")"
 }
 for v in 3 5 7; do
   score teacher "$v"
