@@ -1,5 +1,6 @@
 """What the probes share: the evaluate stage's world and episodes for a policy, and train-then-score."""
 
+import dataclasses
 import json
 from pathlib import Path
 
@@ -45,17 +46,20 @@ def refly_evaluation(policy_path: str) -> tuple[Params, Policy, WorldConfig, Swa
     return (params, policy, *evaluation_swarms(params, policy))
 
 
-def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str) -> None:
+def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str,
+                    world: dict | None = None) -> None:
     """Train ``run`` at ``speed`` (resumable in ``out/checkpoint``), then score it as evaluate@v.
 
+    :param world: WorldConfig fields that both the training and the evaluation world override
     Writes curve.csv, record.json, policy/ and eval.json to ``out``.
     """
     out.mkdir(parents=True, exist_ok=True)
-    train_config, eval_config = _worlds(params, speed)
+    train_config, eval_config = (dataclasses.replace(c, **(world or {})) for c in _worlds(params, speed))
     forests = Forests.load(paths.forests_file("train"))
     policy, curve, record = train_ppo(run, train_config, forests, out / "checkpoint", fingerprint)
     paths.write_csv(out / "curve.csv", curve)
     paths.write_json(out / "record.json", record)
+    policy.meta.update(world or {})  # so the saved policy says which world it needs
     policy.save(out / "policy")
     save_score(params, policy, eval_config, out / "eval.json")
 
