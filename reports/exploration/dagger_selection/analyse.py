@@ -4,7 +4,8 @@ every validated iteration, the students different rules would keep, and the weig
     python reports/exploration/dagger_selection/analyse.py reports/exploration/dagger_selection/5ms
 
 Reads FOLDER/curve.csv (the run's validation scores), FOLDER/scores/iter_<i>_seed<s>.json and
-FOLDER/scores/avg_<first>-<last>_seed<s>.json; writes FOLDER/validation_vs_fresh.png.
+FOLDER/scores/avg_<first>-<last>_seed<s>.json; writes FOLDER/validation_vs_fresh.png. With
+``--rules`` it only prints the iterations the three rules keep (``run.sh`` scores them).
 """
 
 import json
@@ -22,14 +23,21 @@ import pandas as pd  # noqa: E402
 folder = Path(sys.argv[1])
 curve = pd.read_csv(folder / "curve.csv").dropna(subset=["validation_success_rate"])
 validation = dict(zip(curve.iteration, curve.validation_success_rate))
+iterations = sorted(validation)
+v = np.array([validation[i] for i in iterations])
+smoothed = pd.Series(v, index=iterations).rolling(3, center=True, min_periods=3).mean()
+rules = {"best validation, earliest tie (the stage)": iterations[int(np.argmax(v))],
+         "best 3-validation mean (centre)": int(smoothed.idxmax()),
+         "last iteration (300)": iterations[-1]}
+if "--rules" in sys.argv:
+    print(*sorted(set(rules.values())))
+    sys.exit()
 scores: dict[str, dict[int | str, float]] = {}
 for path in sorted((folder / "scores").glob("*.json")):
     name, seed = re.fullmatch(r"(.+)_seed(\d+)\.json", path.name).groups()
     key = int(name[5:]) if name.startswith("iter_") else name
     scores.setdefault(seed, {})[key] = json.loads(path.read_text())["success_rate"]
-iterations = sorted(validation)
 fresh = scores["1001"]
-v = np.array([validation[i] for i in iterations])
 f = np.array([fresh.get(i, np.nan) for i in iterations])
 ok = ~np.isnan(f)
 print(f"{ok.sum()} validated iterations scored on seed 1001: fresh success {100 * np.nanmin(f):.1f}"
@@ -39,10 +47,6 @@ late = np.array(iterations) >= 150
 print(f"iterations >= 150: fresh {100 * np.nanmin(f[late]):.1f}-{100 * np.nanmax(f[late]):.1f} %, "
       f"mean {100 * np.nanmean(f[late]):.1f}; correlation {np.corrcoef(v[ok & late], f[ok & late])[0, 1]:.2f}")
 
-smoothed = pd.Series(v, index=iterations).rolling(3, center=True, min_periods=3).mean()
-rules = {"best validation, earliest tie (the stage)": iterations[int(np.argmax(v))],
-         "best 3-validation mean (centre)": int(smoothed.idxmax()),
-         "last iteration (300)": iterations[-1]}
 print("| rule | kept iteration | validation | seed 1001 | seed 1002 |")
 print("|---|---|---|---|---|")
 for rule, i in rules.items():
