@@ -49,12 +49,13 @@ def refly_evaluation(policy_path: str) -> tuple[Params, Policy, WorldConfig, Swa
 def train_and_score(params: Params, run: PPORun, speed: float, out: Path, fingerprint: str,
                     world: dict | None = None) -> None:
     """Train ``run`` at ``speed`` (resumable in ``out/checkpoint``), then score it as evaluate@v.
+    Writes curve.csv, record.json, policy/ and eval.json to ``out``.
 
     :param world: WorldConfig fields that both the training and the evaluation world override
-    Writes curve.csv, record.json, policy/ and eval.json to ``out``.
     """
     out.mkdir(parents=True, exist_ok=True)
-    train_config, eval_config = (dataclasses.replace(c, **(world or {})) for c in _worlds(params, speed))
+    train_config, eval_config = (dataclasses.replace(c, **(world or {}))
+                                 for c in _worlds(params, speed))
     forests = Forests.load(paths.forests_file("train"))
     policy, curve, record = train_ppo(run, train_config, forests, out / "checkpoint", fingerprint)
     paths.write_csv(out / "curve.csv", curve)
