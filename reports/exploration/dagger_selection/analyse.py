@@ -56,7 +56,7 @@ for name in sorted(k for k in fresh if isinstance(k, str)):
     print(f"| weight average of snapshots {name[4:]} | | | {100 * fresh[name]:.1f} % | "
           f"{100 * scores.get('1002', {}).get(name, np.nan):.1f} % |")
 
-fig, ax = plt.subplots(figsize=(8, 4))
+fig, ax = plt.subplots(figsize=(11, 4))
 ax.plot(iterations, 100 * v, "o-", label="validation (20 forests, 100 drones)")
 ax.plot(np.array(iterations)[ok], 100 * f[ok], "s-", label="fresh forests, seed 1001 (500 drones)")
 averages = sorted(k for k in fresh if isinstance(k, str))
@@ -68,7 +68,7 @@ ax.set_xlabel("DAgger iteration")
 ax.set_ylabel("success rate [%]")
 ax.set_title(f"dagger@{folder.name.removesuffix('ms')}: validation and fresh-forest success of "
              "each validated student")
-ax.legend(loc="lower right", fontsize=7)
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=7)
 ax.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig(folder / "validation_vs_fresh.png", dpi=120)
