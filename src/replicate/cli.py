@@ -56,6 +56,15 @@ def ppo_stage_fingerprint(params: Params, name: str, speed: float, section) -> s
                         vars(params.forests))
 
 
+def dagger_stage_fingerprint(params: Params, speed: float, teacher, student) -> str:
+    """The checkpoint fingerprint of dagger@``speed`` from ``teacher`` and pre-trained ``student``.
+
+    :return: a hex digest
+    """
+    return _fingerprint("dagger", speed, params.seed, params.beta, vars(params.dagger),
+                        vars(params.forests), teacher.meta, student.meta)
+
+
 def _worlds(params: Params, speed: float):
     from replicate.world.config import WorldConfig
 
@@ -128,8 +137,7 @@ def cmd_dagger(args) -> None:
     train = Forests.load(paths.require(paths.forests_file("train"), "forests"))
     validation = Forests.load(paths.require(paths.forests_file("validation"), "forests"))
     train_config, eval_config = _worlds(params, v)
-    fingerprint = _fingerprint("dagger", v, params.seed, params.beta, vars(params.dagger),
-                               vars(params.forests), teacher.meta, student.meta)
+    fingerprint = dagger_stage_fingerprint(params, v, teacher, student)
     best, curve, record = run_dagger(teacher, student, params.dagger, params.beta, train_config,
                                      train, eval_config, validation, params.seed,
                                      paths.checkpoint_dir("dagger", v), fingerprint)

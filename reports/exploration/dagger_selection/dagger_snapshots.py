@@ -14,7 +14,7 @@ from pathlib import Path
 
 import replicate.training.dagger as dagger
 from replicate import paths
-from replicate.cli import _fingerprint, _worlds, set_threads
+from replicate.cli import _worlds, dagger_stage_fingerprint, set_threads
 from replicate.config import load_params
 from replicate.policies import load_policy
 from replicate.world.forest import Forests
@@ -27,9 +27,7 @@ student = load_policy(paths.model_dir("student_pretrain", v))
 train = Forests.load(paths.forests_file("train"))
 validation = Forests.load(paths.forests_file("validation"))
 train_config, eval_config = _worlds(params, v)
-# cmd_dagger's fingerprint, so this run is the stage's run.
-fingerprint = _fingerprint("dagger", v, params.seed, params.beta, vars(params.dagger),
-                           vars(params.forests), teacher.meta, student.meta)
+fingerprint = dagger_stage_fingerprint(params, v, teacher, student)  # the stage's run
 
 save_checkpoint = dagger._save
 
