@@ -12,7 +12,7 @@ import sys
 
 import numpy as np
 
-from common import refly_evaluation
+from common import hit_cylinder, refly_evaluation
 from replicate.world.swarm import Outcome
 
 params, policy, config, world = refly_evaluation(sys.argv[1])
@@ -37,7 +37,7 @@ def rank(e: int, hit: int, p: np.ndarray) -> float:
 lags = {"0.5 s": per_second // 2, "1 s": per_second}
 ranks = {name: [] for name in lags}
 for step, e, i, p in crashes:
-    hit = int(np.argmin(np.hypot(*(world.centers[e] - p).T) - world.radii[e]))
+    hit = hit_cylinder(world, e, p)
     for name, lag in lags.items():
         ranks[name].append(rank(e, hit, positions[max(step - lag, 0)][e, i]))
 print(f"{policy.kind} {policy.speed:g} m/s: {len(crashes)} drones lost to cylinders")

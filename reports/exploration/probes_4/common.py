@@ -35,6 +35,11 @@ def evaluation_swarms(params: Params, policy: Policy) -> tuple[WorldConfig, Swar
     return config, world
 
 
+def hit_cylinder(world: SwarmWorld, e: int, p: np.ndarray) -> int:
+    """The cylinder a drone that crashed at ``p`` hit in episode ``e``: the nearest surface."""
+    return int(np.argmin(np.hypot(*(world.centers[e] - p[:2]).T) - world.radii[e]))
+
+
 def refly_evaluation(policy_path: str) -> tuple[Params, Policy, WorldConfig, SwarmWorld]:
     """Load the policy at ``policy_path`` (1 torch thread) and set up its evaluate-stage episodes.
 

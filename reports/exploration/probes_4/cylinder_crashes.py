@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from common import print_x_histogram, refly_evaluation
+from common import hit_cylinder, print_x_histogram, refly_evaluation
 from replicate.world.swarm import Outcome
 
 params, policy, config, world = refly_evaluation(sys.argv[1])
@@ -37,9 +37,7 @@ speed, vy, in_six_now, in_six_1s, rank_now, steer, x_hit = [], [], [], [], [], [
 per_episode = np.zeros(episodes, int)
 for step, e, i, p, v in crashes:
     per_episode[e] += 1
-    gap = np.hypot(*(world.centers[e] - p[:2]).T) - world.radii[e]
-    hit = np.argmin(gap)
-    center = world.centers[e, hit]
+    center = world.centers[e, hit_cylinder(world, e, p)]
     def observed(k):
         seen = history[max(k, 0)][1][e, i]
         d = np.hypot(*(seen - center).T)
