@@ -1,5 +1,6 @@
 """The paper's custom DAgger (Alg. 1): roll out a blend of teacher and student, label with the
-teacher, aggregate, retrain the student, keep the best on the validation forests."""
+teacher, aggregate, retrain the student, keep the best on the validation forests
+(the latest of tied bests)."""
 
 from __future__ import annotations
 
@@ -140,7 +141,9 @@ def run_dagger(teacher: Policy, student: Policy, params: DaggerParams, beta: flo
                                  params.validation_episodes, seed=seed, progress=False)
             score = ev.metrics()["success_rate"]
             row["validation_success_rate"] = score
-            if score > best_score:
+            # Ties go to the later student, trained on more aggregated data: of two tied 7 m/s
+            # students the earlier scored 3 points lower on fresh forests (dagger_selection/).
+            if score >= best_score:
                 best_state, best_score, best_iteration = (
                     copy.deepcopy(student.net.state_dict()), score, i)
             curve.append(row)
