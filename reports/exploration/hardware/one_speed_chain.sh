@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Time one speed's whole chain (teacher, student pre-training, DAgger, evaluation, density), retrained
+# from scratch as `dvc repro` would, on 2 threads, in its own clone of main with its own venv.
+# Resumable: run the same command again after an interruption; the teacher resumes from its
+# checkpoints, finished stages are skipped, and every segment's wall time is appended to the log.
+# Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR
+#   (DIR under main's ignored .checkpoints/ survives between sessions)
+set -euo pipefail
+v=$1
+dir=$2
+main=$(cd "$(dirname "$0")/../../.." && pwd)
+if [ ! -d "$dir/.git" ]; then
+  git clone -q "$main" "$dir"
+  (cd "$dir" && bash setup.sh > setup.log 2>&1)
+fi
+cd "$dir"
+export PATH="$dir/.venv/bin:$PATH"
+log="chain_${v}ms.log"
+echo "# $(git log --oneline -1 | cut -c1-7), $(nproc) cores, $(grep "^threads:" params.yaml | cut -d"#" -f1)" >> "$log"
+for stage in teacher student_pretrain dagger evaluate density; do
+  if grep -q "^done $stage@$v" "$log"; then continue; fi
+  start=$(date +%s)
+  echo "start $stage@$v $start" >> "$log"
+  dvc repro --single-item --force "$stage@$v" > "dvc_${stage}_$v.out" 2>&1
+  echo "done $stage@$v $(( $(date +%s) - start )) s" >> "$log"
+done
+echo "finished; stage records in reports/training/, scores in reports/eval/ and reports/density/" >> "$log"
