@@ -5,7 +5,7 @@ every validated iteration, the students different rules would keep, and the weig
 
 Reads FOLDER/curve.csv (the run's validation scores), FOLDER/scores/iter_<i>_seed<s>.json and
 FOLDER/scores/avg_<first>-<last>_seed<s>.json; writes FOLDER/validation_vs_fresh.png. With
-``--rules`` it only prints the iterations the three rules keep (``run.sh`` scores them).
+``--rules`` it only prints the iterations the rules keep (``run.sh`` scores them).
 """
 
 import json
@@ -26,7 +26,9 @@ validation = dict(zip(curve.iteration, curve.validation_success_rate))
 iterations = sorted(validation)
 v = np.array([validation[i] for i in iterations])
 smoothed = pd.Series(v, index=iterations).rolling(3, center=True, min_periods=3).mean()
-rules = {"best validation, earliest tie (the stage)": iterations[int(np.argmax(v))],
+earliest, latest = int(np.argmax(v)), len(v) - 1 - int(np.argmax(v[::-1]))
+rules = {"best validation, earliest tie (the stage until session 26)": iterations[earliest],
+         "best validation, latest tie (the stage since)": iterations[latest],
          "best 3-validation mean (centre)": int(smoothed.idxmax()),
          "last iteration (300)": iterations[-1]}
 if "--rules" in sys.argv:
