@@ -34,10 +34,17 @@ for v in 3 5 7; do
     -e "s/^  total_timesteps: 100000000 /  total_timesteps: $(budget "$v") /" params.yaml \
     > "params-$(tag "$v").yaml"
 done
-for v in 3 5 7; do
-  replicate --params "params-$(tag "$v").yaml" teacher --speed "$v" >> "teacher_$v.log" 2>&1 &
-done
-wait
+# Run stage $1 for the three speeds side by side; a failed one stops the script (a plain `wait`
+# would not, and the shipped policy of the clone would then be scored under this budget's name).
+side_by_side() {
+  local pids=() v pid
+  for v in 3 5 7; do
+    replicate --params "params-$(tag "$v").yaml" "$1" --speed "$v" >> "$1_$v.log" 2>&1 &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid"; done
+}
+side_by_side teacher
 # Score policy $1 (teacher or student) at speed $2: the evaluation forests, then fresh ones.
 score() {
   bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/$1_$2ms" "$2" "$main/$here/scores/$1_$2ms_$(tag "$2")"
@@ -47,10 +54,7 @@ for v in 3 5 7; do
   cp "reports/training/teacher_${v}ms.json" "$main/$here/scores/record_teacher_${v}ms_$(tag "$v").json"
 done
 # Students: DAgger from each short teacher and the shipped pre-trained student.
-for v in 3 5 7; do
-  replicate --params "params-$(tag "$v").yaml" dagger --speed "$v" >> "dagger_$v.log" 2>&1 &
-done
-wait
+side_by_side dagger
 for v in 3 5 7; do
   score student "$v"
   m=$(tag "$v")
