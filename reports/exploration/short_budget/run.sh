@@ -7,6 +7,8 @@
 # the evaluation forests (evaluate@v's seed) and on fresh forests (seeds 1001, 1002); then the students
 # (DAgger from each short teacher, the three side by side on 1 thread each), scored the same way.
 # Run again with the same clone folder to resume: teachers and DAggers go on from their checkpoints.
+# A speed whose teacher is committed in $here/teachers_<budget>/ is not trained again: the committed
+# policy goes into the clone, and its committed scores and record stand (only its student is trained).
 # Usage: bash reports/exploration/short_budget/run.sh CLONE [BUDGET_3_5 [BUDGET_7]]
 #   budgets in decisions, default 52000000 66000000 (BUDGET_7 defaults to BUDGET_3_5 when only it is given)
 set -euo pipefail
@@ -34,27 +36,37 @@ for v in 3 5 7; do
     -e "s/^  total_timesteps: 100000000 /  total_timesteps: $(budget "$v") /" params.yaml \
     > "params-$(tag "$v").yaml"
 done
-# Run stage $1 for the three speeds side by side; a failed one stops the script (a plain `wait`
+# Run stage $1 for speeds $2... side by side; a failed one stops the script (a plain `wait`
 # would not, and the shipped policy of the clone would then be scored under this budget's name).
 side_by_side() {
-  local pids=() v pid
-  for v in 3 5 7; do
-    replicate --params "params-$(tag "$v").yaml" "$1" --speed "$v" >> "$1_$v.log" 2>&1 &
+  local stage=$1 pids=() v pid
+  shift
+  for v in "$@"; do
+    replicate --params "params-$(tag "$v").yaml" "$stage" --speed "$v" >> "${stage}_$v.log" 2>&1 &
     pids+=($!)
   done
   for pid in "${pids[@]}"; do wait "$pid"; done
 }
-side_by_side teacher
+to_train=()
+for v in 3 5 7; do
+  committed="$main/$here/teachers_$(tag "$v")/teacher_${v}ms"
+  if [ -d "$committed" ]; then
+    rm -rf "data/models/teacher_${v}ms" && cp -r "$committed" "data/models/teacher_${v}ms"
+  else
+    to_train+=("$v")
+  fi
+done
+side_by_side teacher "${to_train[@]}"
 # Score policy $1 (teacher or student) at speed $2: the evaluation forests, then fresh ones.
 score() {
   bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/$1_$2ms" "$2" "$main/$here/scores/$1_$2ms_$(tag "$2")"
 }
-for v in 3 5 7; do
+for v in "${to_train[@]}"; do
   score teacher "$v"
   cp "reports/training/teacher_${v}ms.json" "$main/$here/scores/record_teacher_${v}ms_$(tag "$v").json"
 done
 # Students: DAgger from each short teacher and the shipped pre-trained student.
-side_by_side dagger
+side_by_side dagger 3 5 7
 for v in 3 5 7; do
   score student "$v"
   m=$(tag "$v")
