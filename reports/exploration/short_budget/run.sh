@@ -9,28 +9,37 @@
 # Run again with the same clone folder to resume: teachers and DAggers go on from their checkpoints.
 # A speed whose teacher is committed in $here/teachers_<budget>/ is not trained again: the committed
 # policy goes into the clone, and its committed scores and record stand (only its student is trained).
-# Usage: bash reports/exploration/short_budget/run.sh CLONE [BUDGET_3_5 [BUDGET_7]]
-#   budgets in decisions, default 52000000 66000000 (BUDGET_7 defaults to BUDGET_3_5 when only it is given)
+# Usage: [DRAW=b] bash reports/exploration/short_budget/run.sh CLONE [BUDGET_3_5 [BUDGET_7]]
+#   budgets in decisions, default 52000000 66000000 (BUDGET_7 defaults to BUDGET_3_5 when only it is given);
+#   DRAW names another draw of the same budgets (its files are tagged e.g. 85Mb), so its teachers train
+#   again from the same checkpoints and nothing of the first draw is overwritten.
+# A teacher run cut off by a lost clone resumes on a new clone from $here/checkpoints_<tag>/teacher_<v>ms/
+# (model.zip, state.json, vecnormalize.pkl of the old clone's .checkpoints/, committed by hand).
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../.." && pwd)
 here=reports/exploration/short_budget
 clone=$1
 budget_3_5=${2:-52000000}
 budget_7=${3:-${2:-66000000}}
+budget() { [ "$1" = 7 ] && echo "$budget_7" || echo "$budget_3_5"; }  # of speed $1
+tag() { echo "$(( $(budget "$1") / 1000000 ))M${DRAW:-}"; }
 if [ ! -d "$clone" ]; then
   git clone -q "$main" "$clone"
-  for v in 3 5 7; do  # the checkpoints of commit 8cf28c5: 32 / 32 / 46 M decisions
+  for v in 3 5 7; do
     mkdir -p "$clone/.checkpoints/teacher_${v}ms"
+    saved="$main/$here/checkpoints_$(tag "$v")/teacher_${v}ms"  # where a lost clone's run was saved
     for f in model.zip state.json vecnormalize.pkl; do
-      git -C "$main" show "8cf28c5:reports/exploration/ppo_epochs/retraining/checkpoints/teacher_${v}ms/$f" \
-        > "$clone/.checkpoints/teacher_${v}ms/$f"
+      if [ -d "$saved" ]; then
+        cp "$saved/$f" "$clone/.checkpoints/teacher_${v}ms/$f"
+      else  # the checkpoints of commit 8cf28c5: 32 / 32 / 46 M decisions
+        git -C "$main" show "8cf28c5:reports/exploration/ppo_epochs/retraining/checkpoints/teacher_${v}ms/$f" \
+          > "$clone/.checkpoints/teacher_${v}ms/$f"
+      fi
     done
   done
 fi
 cd "$clone"
 export PYTHONPATH="$clone/src"
-budget() { [ "$1" = 7 ] && echo "$budget_7" || echo "$budget_3_5"; }  # of speed $1
-tag() { echo "$(( $(budget "$1") / 1000000 ))M"; }
 for v in 3 5 7; do
   sed -e 's/^threads: 2 /threads: 1 /' \
     -e "s/^  total_timesteps: 100000000 /  total_timesteps: $(budget "$v") /" params.yaml \
@@ -64,6 +73,7 @@ score() {
 for v in "${to_train[@]}"; do
   score teacher "$v"
   cp "reports/training/teacher_${v}ms.json" "$main/$here/scores/record_teacher_${v}ms_$(tag "$v").json"
+  cp "reports/curves/teacher_${v}ms.csv" "$main/$here/scores/curve_teacher_${v}ms_$(tag "$v").csv"
 done
 # Students: DAgger from each short teacher and the shipped pre-trained student.
 side_by_side dagger 3 5 7
