@@ -15,6 +15,7 @@
 #   again from the same checkpoints and nothing of the first draw is overwritten.
 # A teacher run cut off by a lost clone resumes on a new clone from $here/checkpoints_<tag>/teacher_<v>ms/
 # (model.zip, state.json, vecnormalize.pkl of the old clone's .checkpoints/, committed by hand).
+# Each finished teacher is copied into $here/teachers_<tag>/ (commit it), so a later clone reuses it.
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../.." && pwd)
 here=reports/exploration/short_budget
@@ -28,14 +29,14 @@ if [ ! -d "$clone" ]; then
   for v in 3 5 7; do
     mkdir -p "$clone/.checkpoints/teacher_${v}ms"
     saved="$main/$here/checkpoints_$(tag "$v")/teacher_${v}ms"  # where a lost clone's run was saved
-    for f in model.zip state.json vecnormalize.pkl; do
-      if [ -d "$saved" ]; then
-        cp "$saved/$f" "$clone/.checkpoints/teacher_${v}ms/$f"
-      else  # the checkpoints of commit 8cf28c5: 32 / 32 / 46 M decisions
+    if [ -d "$saved" ]; then
+      cp "$saved"/{model.zip,state.json,vecnormalize.pkl} "$clone/.checkpoints/teacher_${v}ms/"
+    else  # the checkpoints of commit 8cf28c5: 32 / 32 / 46 M decisions
+      for f in model.zip state.json vecnormalize.pkl; do
         git -C "$main" show "8cf28c5:reports/exploration/ppo_epochs/retraining/checkpoints/teacher_${v}ms/$f" \
           > "$clone/.checkpoints/teacher_${v}ms/$f"
-      fi
-    done
+      done
+    fi
   done
 fi
 cd "$clone"
@@ -74,6 +75,9 @@ for v in "${to_train[@]}"; do
   score teacher "$v"
   cp "reports/training/teacher_${v}ms.json" "$main/$here/scores/record_teacher_${v}ms_$(tag "$v").json"
   cp "reports/curves/teacher_${v}ms.csv" "$main/$here/scores/curve_teacher_${v}ms_$(tag "$v").csv"
+  # last, once scored and recorded: a later run (or a new clone) then trains only this student
+  mkdir -p "$main/$here/teachers_$(tag "$v")"
+  cp -r "data/models/teacher_${v}ms" "$main/$here/teachers_$(tag "$v")/"
 done
 # Students: DAgger from each short teacher and the shipped pre-trained student.
 side_by_side dagger 3 5 7
