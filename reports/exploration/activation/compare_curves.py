@@ -6,32 +6,30 @@ Usage: python reports/exploration/activation/compare_curves.py [DIR]
   (default: retraining/scores/, else retraining/checkpoints/).
 """
 
-import csv
 import json
 import sys
 from pathlib import Path
+
+import pandas as pd
 
 HERE = Path(__file__).parent
 ROOT = HERE.parents[2]
 BIN = 4_000_000
 
 
-def rows(path: Path) -> list[dict]:
-    """The curve's rows (interactions, episodes, success_rate, ...) as floats."""
+def read_curve(path: Path) -> pd.DataFrame:
+    """A curve CSV, or the curve inside a teacher checkpoint's state.json."""
     if path.suffix == ".json":
-        return json.loads(path.read_text())["curve"]
-    with path.open() as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return pd.DataFrame(json.loads(path.read_text())["curve"])
+    return pd.read_csv(path)
 
 
-def binned(curve: list[dict]) -> dict[int, float]:
-    """Success per BIN decisions, each rollout weighted by the episodes it ended."""
-    ended, reached = {}, {}
-    for row in curve:
-        b = int((row["interactions"] - 1) // BIN)
-        ended[b] = ended.get(b, 0) + row["episodes"]
-        reached[b] = reached.get(b, 0) + row["episodes"] * row["success_rate"]
-    return {b: reached[b] / ended[b] for b in ended if ended[b]}
+def binned(curve: pd.DataFrame) -> pd.Series:
+    """Success per BIN decisions, each rollout weighted by the episodes it ended
+    (as ``pooled`` in ../discount/compare.py)."""
+    window = (curve.interactions - 1) // BIN
+    goals = (curve.success_rate * curve.episodes).groupby(window).sum()
+    return goals / curve.episodes.groupby(window).sum()
 
 
 def relu_curve(v: int, dirs: list[Path]) -> Path:
@@ -48,11 +46,11 @@ def main() -> None:
     dirs = [Path(sys.argv[1])] if len(sys.argv) > 1 else default
     for v in (3, 5, 7):
         relu = relu_curve(v, dirs)
-        ours = binned(rows(relu))
-        shipped = binned(rows(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
+        ours = binned(read_curve(relu))
+        shipped = binned(read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
         print(f"{v} m/s ({relu})")
         print("  decisions    ReLU   Tanh")
-        for b in sorted(ours):
+        for b in ours.index:
             print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  {100 * ours[b]:5.1f}  {100 * shipped.get(b, float('nan')):5.1f}")
 
 
