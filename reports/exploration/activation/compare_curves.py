@@ -1,9 +1,9 @@
 """Training success of the ReLU teachers against the shipped Tanh teachers' own curves, per 4 M
 decisions: the share of drone episodes that ended at the goal, pooled over each bin's rollouts.
 
-Usage: python reports/exploration/activation/compare_curves.py [DIR]
+Usage: python reports/exploration/activation/compare_curves.py [DIR [SPEED ...]]
   DIR holds the finished runs' curve_teacher_<v>ms.csv or a run's checkpoints teacher_<v>ms/state.json
-  (default: retraining/scores/, else retraining/checkpoints/).
+  (default: retraining/scores/, else retraining/checkpoints/); SPEED: the speeds to compare (3 5 7).
 """
 
 import json
@@ -44,7 +44,8 @@ def relu_curve(v: int, dirs: list[Path]) -> Path:
 def main() -> None:
     default = [HERE / "retraining" / "scores", HERE / "retraining" / "checkpoints"]
     dirs = [Path(sys.argv[1])] if len(sys.argv) > 1 else default
-    for v in (3, 5, 7):
+    speeds = [int(v) for v in sys.argv[2:]] or [3, 5, 7]
+    for v in speeds:
         relu = relu_curve(v, dirs)
         ours = binned(read_curve(relu))
         shipped = binned(read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
