@@ -1,0 +1,43 @@
+"""How the teachers' actions differ, ReLU against Tanh: the share of action components at the
+action box's edge and how much an action changes from one decision to the next, flying the teacher
+alone (DAgger's beta^i = 1) in the training forests.
+
+Why: DAgger's imitation loss (Eq. 6) with a ReLU teacher is about three times the Tanh teacher's.
+Needs relu_teacher.patch's policies.py (a clone's src on PYTHONPATH) to load a ReLU teacher.
+
+    PYTHONPATH=CLONE/src python reports/exploration/activation/teacher_actions.py 5 POLICY...
+"""
+
+import sys
+
+import numpy as np
+
+from replicate.policies import load_policy
+from replicate.world.config import WorldConfig
+from replicate.world.forest import Forests
+from replicate.world.swarm import SwarmWorld
+
+STEPS, N_ENVS = 250, 10  # DAgger's horizon; 10 swarms of 5 drones
+
+speed = float(sys.argv[1])
+forests = Forests.load("data/forests/train.npz")
+for path in sys.argv[2:]:
+    teacher = load_policy(path)
+    config = WorldConfig(speed=speed, length=forests.length, **teacher.interface)
+    world = SwarmWorld(config, forests, N_ENVS, seed=0, respawn=True)
+    world.reset()
+    actions, changes, previous = [], [], None
+    for _ in range(STEPS):
+        action = teacher.act(world.teacher_observation())
+        if previous is not None:
+            changes.append(np.abs(action - previous))
+        actions.append(action)
+        result = world.step(action)
+        done = result.terminated | result.truncated
+        world.restart(done)
+        previous = np.where(done[..., None], np.nan, action)  # no change across a restart
+    a, d = np.stack(actions).reshape(-1, 3), np.stack(changes).reshape(-1, 3)
+    print(f"{path} ({teacher.meta.get('activation', 'tanh')}): "
+          f"at the edge (|a| > 0.99) x/y/z {np.round(100 * (np.abs(a) > 0.99).mean(0), 1)} %, "
+          f"mean |a| {np.round(np.abs(a).mean(0), 3)}, "
+          f"mean |a_t - a_t-1| {np.round(np.nanmean(d, 0), 3)}")
