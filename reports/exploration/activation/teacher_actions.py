@@ -2,7 +2,7 @@
 action box's edge and how much an action changes from one decision to the next, flying the teacher
 alone (DAgger's beta^i = 1) in the training forests.
 
-Why: DAgger's imitation loss (Eq. 6) with a ReLU teacher is about three times the Tanh teacher's.
+Why: DAgger's imitation loss (Eq. 6) with a ReLU teacher is 1.5-3 times the Tanh teacher's.
 Needs relu_teacher.patch's policies.py (a clone's src on PYTHONPATH) to load a ReLU teacher.
 
     PYTHONPATH=CLONE/src python reports/exploration/activation/teacher_actions.py 5 POLICY...
