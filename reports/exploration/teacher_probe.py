@@ -34,7 +34,9 @@ from replicate.world.config import WorldConfig  # noqa: E402
 
 
 def parse(default, text: str):
-    """``text`` as the type of ``default`` (int, float or bool)."""
+    """``text`` as the type of ``default`` (int, float, bool, or a list of ints as ``128,128``)."""
+    if isinstance(default, list):
+        return [int(x) for x in text.split(",")]
     if isinstance(default, bool):
         return {"true": True, "false": False}[text.lower()]
     return type(default)(text)
