@@ -13,7 +13,8 @@ lr_settle=0.0003 lr_settle_timesteps=10000000``, the same schedule written in th
 the stage had it). ``learning_rate_decay_timesteps=N`` makes it fall linearly to 0 over the run's
 last N decisions (``lr_anneal/``). A WorldConfig field overrides the training and the evaluation
 world instead: ``n_obstacles_observed=10`` observes the ten closest cylinders
-(``obstacles_observed/``).
+(``obstacles_observed/``). A list field takes comma-separated widths: ``value_arch=128,128``
+(``value_width/``).
 
 The learning rate (constant or settling) and the curriculum count decisions, so a run stopped at M
 decisions is the stage's first M with only the overridden fields changed: compare it with the
@@ -26,20 +27,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent / "probes_4"))
-from common import train_and_score  # noqa: E402
+from common import parse, train_and_score  # noqa: E402
 from replicate.cli import set_threads  # noqa: E402
 from replicate.config import load_params  # noqa: E402
 from replicate.training.teacher import teacher_run  # noqa: E402
 from replicate.world.config import WorldConfig  # noqa: E402
-
-
-def parse(default, text: str):
-    """``text`` as the type of ``default`` (int, float, bool, or a list of ints as ``128,128``)."""
-    if isinstance(default, list):
-        return [int(x) for x in text.split(",")]
-    if isinstance(default, bool):
-        return {"true": True, "false": False}[text.lower()]
-    return type(default)(text)
 
 
 speed, budget, threads, out = float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), Path(sys.argv[4])

@@ -16,6 +16,9 @@ import shutil
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).parents[1] / "probes_4"))
+from common import parse  # noqa: E402
+
 from replicate import paths
 from replicate.cli import ppo_stage_fingerprint
 from replicate.config import load_params
@@ -31,7 +34,7 @@ probe_run = dataclasses.replace(stage, total_timesteps=done, learning_rate_decay
 # The probe's fingerprint is teacher-probe-<field=value-...>-<budget> (teacher_probe.py).
 for item in state["fingerprint"].removeprefix("teacher-probe-").rsplit("-", 1)[0].split("-"):
     key, value = item.split("=")
-    if key != "learning_rate_decay_timesteps" and getattr(stage, key) != type(getattr(stage, key))(value):
+    if key != "learning_rate_decay_timesteps" and getattr(stage, key) != parse(getattr(stage, key), value):
         raise SystemExit(f"params.yaml has {key} = {getattr(stage, key)}, the probe {value}")
 if done > stage.total_timesteps - stage.learning_rate_decay_timesteps:
     raise SystemExit(f"the probe ran into the stage's decay: {done:,} decisions")

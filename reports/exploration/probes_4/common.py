@@ -17,6 +17,15 @@ from replicate.world.forest import Forests
 from replicate.world.swarm import SwarmWorld
 
 
+def parse(default, text: str):
+    """``text`` as the type of ``default`` (int, float, bool, or a list of ints as ``128,128``)."""
+    if isinstance(default, list):
+        return [int(x) for x in text.split(",")]
+    if isinstance(default, bool):
+        return {"true": True, "false": False}[text.lower()]
+    return type(default)(text)
+
+
 def evaluation_world(policy: Policy) -> tuple[WorldConfig, Forests]:
     """The evaluate stage's world and forests for ``policy``."""
     forests = Forests.load(paths.forests_file("evaluation"))

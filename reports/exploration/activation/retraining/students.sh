@@ -10,17 +10,12 @@ main=$(cd "$(dirname "$0")/../../../.." && pwd)
 here=$main/reports/exploration/activation/retraining
 clone=$1
 shift
-if [ ! -d "$clone" ]; then
-  git clone -q "$main" "$clone"
-  git -C "$clone" apply "$here/../relu_teacher.patch"
-fi
-cd "$clone"
-export PYTHONPATH="$clone/src" PATH="$main/.venv/bin:$PATH"  # the clone's code, main's venv
+source "$main/reports/exploration/lib.sh"
+make_clone "$clone" "$here/../relu_teacher.patch" 2
+use_clone "$clone"
 for v in "$@"; do
   if [ -f "$here/scores/student_${v}ms_seed1002.json" ]; then continue; fi
   rm -rf "data/models/teacher_${v}ms" && cp -r "$here/teachers/teacher_${v}ms" data/models/
   replicate dagger --speed "$v" >> "dagger_$v.log" 2>&1
-  cp "reports/training/dagger_${v}ms.json" "$here/scores/record_dagger_${v}ms.json"
-  cp "reports/curves/dagger_${v}ms.csv" "$here/scores/curve_dagger_${v}ms.csv"
-  bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/student_${v}ms" "$v" "$here/scores/student_${v}ms"
+  score student "$v" "$here/scores"
 done

@@ -1,0 +1,108 @@
+# Steps shared by the exploration scripts that continue teacher probes to the teacher stage's
+# budget, and train their students, in a clone of main with a patch applied. Source it with `main`
+# holding main's checkout; HERE below is the calling experiment's folder, which gets scores/,
+# teachers/ and (by save_checkpoints) checkpoints/.
+#
+#     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH, set
+#                                       params.yaml's threads (default 1)
+#     use_clone CLONE                   cd into CLONE with its src and main's venv first on the paths
+#     side_by_side STAGE V...           `replicate STAGE --speed V` for every V at once (STAGE_V.log)
+#     score POLICY V OUT                POLICY (teacher or student) at speed V, with its stage's
+#                                       record and curve, into the folder OUT
+#     teachers_from_probes HERE PROBES  the teachers not yet in HERE/teachers/, side by side, from the
+#                                       clone's checkpoints, else HERE/checkpoints/, else the probes'
+#                                       PROBES_<v>ms/; each scored, then copied into HERE/teachers/
+#     students HERE                     DAgger from HERE/teachers/ side by side for each speed not
+#                                       scored yet, then scored
+#     save_checkpoints CLONE HERE       the clone's resumable teacher checkpoints into HERE/checkpoints/
+#     continue_probes HERE PATCH PROBES CLONE [save]
+#                                       all of it: make_clone CLONE PATCH, teachers_from_probes, then
+#                                       students; with `save`, save_checkpoints only
+
+make_clone() {
+  local clone=$1 patch=$2 threads=${3:-1}
+  if [ ! -d "$clone" ]; then
+    git clone -q "$main" "$clone"
+    git -C "$clone" apply "$patch"
+    sed -i "s/^threads: 2 /threads: $threads /" "$clone/params.yaml"
+  fi
+}
+
+use_clone() {
+  cd "$1"
+  export PYTHONPATH="$1/src" PATH="$main/.venv/bin:$PATH"
+}
+
+# A failed stage stops the caller (a plain `wait` would not).
+side_by_side() {
+  local stage=$1 pids=() v pid
+  shift
+  for v in "$@"; do
+    replicate "$stage" --speed "$v" >> "${stage}_$v.log" 2>&1 &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid"; done
+}
+
+score() {
+  local policy=$1 v=$2 out=$3 stage=$1
+  [ "$policy" = student ] && stage=dagger
+  mkdir -p "$out"
+  bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/${policy}_${v}ms" "$v" "$out/${policy}_${v}ms"
+  cp "reports/training/${stage}_${v}ms.json" "$out/record_${stage}_${v}ms.json"
+  cp "reports/curves/${stage}_${v}ms.csv" "$out/curve_${stage}_${v}ms.csv"
+}
+
+teachers_from_probes() {
+  local here=$1 probes=$2 to_train=() v
+  mkdir -p "$here/teachers"
+  for v in 3 5 7; do
+    if [ -d "$here/teachers/teacher_${v}ms" ]; then
+      rm -rf "data/models/teacher_${v}ms" && cp -r "$here/teachers/teacher_${v}ms" data/models/
+      continue
+    fi
+    to_train+=("$v")
+    if [ -f ".checkpoints/teacher_${v}ms/state.json" ]; then continue; fi
+    if [ -d "$here/checkpoints/teacher_${v}ms" ]; then
+      mkdir -p ".checkpoints/teacher_${v}ms"
+      cp "$here/checkpoints/teacher_${v}ms"/* ".checkpoints/teacher_${v}ms/"
+    else
+      python "$main/reports/exploration/ppo_epochs/adopt_probe_checkpoint.py" "$v" "${probes}_${v}ms"
+    fi
+  done
+  if [ ${#to_train[@]} -gt 0 ]; then side_by_side teacher "${to_train[@]}"; fi
+  for v in "${to_train[@]}"; do
+    score teacher "$v" "$here/scores"
+    cp -r "data/models/teacher_${v}ms" "$here/teachers/"  # last, once scored: a rerun skips it
+  done
+}
+
+students() {
+  local here=$1 to_train=() v
+  for v in 3 5 7; do
+    [ -f "$here/scores/student_${v}ms_seed1002.json" ] || to_train+=("$v")
+  done
+  if [ ${#to_train[@]} -gt 0 ]; then side_by_side dagger "${to_train[@]}"; fi
+  for v in "${to_train[@]}"; do score student "$v" "$here/scores"; done
+}
+
+save_checkpoints() {
+  local clone=$1 here=$2 v
+  for v in 3 5 7; do
+    [ -f "$clone/.checkpoints/teacher_${v}ms/state.json" ] || continue
+    mkdir -p "$here/checkpoints/teacher_${v}ms"
+    cp "$clone/.checkpoints/teacher_${v}ms"/{model.zip,state.json,vecnormalize.pkl} "$here/checkpoints/teacher_${v}ms/"
+  done
+}
+
+continue_probes() {
+  local here=$1 patch=$2 probes=$3 clone=$4
+  if [ "${5:-}" = save ]; then
+    save_checkpoints "$clone" "$here"
+    return
+  fi
+  make_clone "$clone" "$patch"
+  use_clone "$clone"
+  teachers_from_probes "$here" "$probes"
+  students "$here"
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The [128, 128]-critic teachers continued from their 20 M probes (../probes_20M/) to the teacher
+# stage's 100 M decisions, in a clone of main with ../value_arch_teacher.patch applied
+# (`teacher.value_arch: [128, 128]`) and `threads: 1`, the three speeds side by side; each finished
+# teacher scored (evaluation forests, seeds 1001 and 1002) into scores/ and copied into teachers/;
+# then their students (DAgger from each and the shipped pre-trained student, side by side), scored
+# the same way. Run again with the same clone to resume. `save` copies the clone's resumable teacher
+# checkpoints into checkpoints/ (commit them before a session ends); a new clone resumes from
+# there, else from the probes' checkpoints. A teacher in teachers/ is not trained again, a student
+# scored already is skipped; DAgger checkpoints (385 MB each) stay in the clone.
+# Usage: bash reports/exploration/value_width/retraining/run.sh CLONE [save]
+set -euo pipefail
+main=$(cd "$(dirname "$0")/../../../.." && pwd)
+here=$main/reports/exploration/value_width/retraining
+source "$main/reports/exploration/lib.sh"
+continue_probes "$here" "$here/../value_arch_teacher.patch" "$here/../probes_20M/vf128" "$@"
