@@ -1,7 +1,8 @@
 # Steps shared by the exploration scripts that continue teacher probes to the teacher stage's
 # budget, and train their students, in a clone of main with a patch applied. Source it with `main`
 # holding main's checkout; HERE below is the calling experiment's folder, which gets scores/,
-# teachers/ and (by save_checkpoints) checkpoints/.
+# teachers/ and (by save_checkpoints) checkpoints/. SPEEDS (default "3 5 7") picks the speeds the
+# steps below train, THREADS (default 1) the torch threads of a new clone.
 #
 #     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH, set
 #                                       params.yaml's threads (default 1)
@@ -56,7 +57,7 @@ score() {
 teachers_from_probes() {
   local here=$1 probes=$2 to_train=() v
   mkdir -p "$here/teachers"
-  for v in 3 5 7; do
+  for v in ${SPEEDS:-3 5 7}; do
     if [ -d "$here/teachers/teacher_${v}ms" ]; then
       rm -rf "data/models/teacher_${v}ms" && cp -r "$here/teachers/teacher_${v}ms" data/models/
       continue
@@ -79,7 +80,7 @@ teachers_from_probes() {
 
 students() {
   local here=$1 to_train=() v
-  for v in 3 5 7; do
+  for v in ${SPEEDS:-3 5 7}; do
     [ -f "$here/scores/student_${v}ms_seed1002.json" ] || to_train+=("$v")
   done
   if [ ${#to_train[@]} -gt 0 ]; then side_by_side dagger "${to_train[@]}"; fi
@@ -101,7 +102,7 @@ continue_probes() {
     save_checkpoints "$clone" "$here"
     return
   fi
-  make_clone "$clone" "$patch"
+  make_clone "$clone" "$patch" "${THREADS:-1}"
   use_clone "$clone"
   teachers_from_probes "$here" "$probes"
   students "$here"

@@ -9,6 +9,8 @@
 # there, else from the probes' checkpoints. A teacher in teachers/ is not trained again, a student
 # scored already is skipped; DAgger checkpoints (385 MB each) stay in the clone.
 # Usage: bash reports/exploration/value_width/retraining/run.sh CLONE [save]
+#    or: SPEEDS=5 THREADS=2 bash reports/exploration/value_width/retraining/run.sh CLONE  (one speed
+#        alone on 2 threads; THREADS counts only when the clone is made)
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
 here=$main/reports/exploration/value_width/retraining
