@@ -28,10 +28,7 @@ def curve_identical(ours: Path, theirs: Path) -> str:
 
 
 def weights_identical(ours: Path, theirs: Path) -> bool:
-    a = torch.load(ours, weights_only=False)
-    b = torch.load(theirs, weights_only=False)
-    a = a.get("net", a) if isinstance(a, dict) else a
-    b = b.get("net", b) if isinstance(b, dict) else b
+    a, b = torch.load(ours), torch.load(theirs)  # policy.pt is the net's state dict
     return a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
