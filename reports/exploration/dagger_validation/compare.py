@@ -1,12 +1,17 @@
 """The probe's students against the shipped ones over 300 forests, and the rule's verdict.
 
-    python reports/exploration/dagger_validation/compare.py > reports/exploration/dagger_validation/compare.txt
+    python reports/exploration/dagger_validation/compare.py [SCORES] > OUT
+
+SCORES is the variant's folder beside this file: ``scores`` (500 drones in the 20 validation
+forests, compare.txt, the default) or ``scores_100_forests`` (compare_100_forests.txt).
 """
 
 import json
+import sys
 from pathlib import Path
 
 HERE = Path(__file__).parent
+SCORES = HERE / (sys.argv[1] if len(sys.argv) > 1 else "scores")
 THRESHOLD = 0.9038  # README: shipped 91.53 % minus the 1.15-point half-width, set before scoring
 
 
@@ -26,13 +31,13 @@ def row(name: str, runs: list[dict]) -> tuple[float, str]:
 
 new_total, old_total = [], []
 for v in (3, 5, 7):
-    record = json.loads((HERE / f"scores/record_dagger_{v}ms.json").read_text())
+    record = json.loads((SCORES / f"record_dagger_{v}ms.json").read_text())
     shipped = json.loads(Path(f"reports/training/dagger_{v}ms.json").read_text())
     print(f"{v} m/s: kept iteration {record['best_iteration']} (validation "
           f"{record['best_validation_success_rate']:.3f} on 500 drones), shipped "
-          f"{shipped['best_iteration']} ({shipped['best_validation_success_rate']:.2f} on 100)")
-    rate, text = row("  500-drone validation", scores(HERE / f"scores/student_{v}ms.json",
-                                                       str(HERE / f"scores/student_{v}ms_seed{{seed}}.json")))
+          f"{shipped['best_iteration']} ({shipped['best_validation_success_rate']:.2f} on 100 drones, 20 forests)")
+    rate, text = row(f"  {SCORES.name}", scores(SCORES / f"student_{v}ms.json",
+                                                       str(SCORES / f"student_{v}ms_seed{{seed}}.json")))
     new_total.append(rate)
     print(text)
     rate, text = row("  shipped", scores(Path(f"reports/eval/student_{v}ms.json"),
@@ -40,5 +45,5 @@ for v in (3, 5, 7):
     old_total.append(rate)
     print(text)
 new, old = sum(new_total) / 3, sum(old_total) / 3
-print(f"over 4,500 drones: 500-drone validation {100 * new:.2f} %, shipped {100 * old:.2f} %; "
+print(f"over 4,500 drones: {SCORES.name} {100 * new:.2f} %, shipped {100 * old:.2f} %; "
       f"rule: adopt if at least {100 * THRESHOLD:.2f} % -> {'adopt' if new >= THRESHOLD else 'not adopted'}")
