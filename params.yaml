@@ -7,7 +7,7 @@ control_steps: 5    # each policy action is held 5 x dt = 0.1 s (our deviation: 
 
 forests:
   n_train: 100       # Sec. II-B
-  n_validation: 20
+  n_validation: 100  # DAgger picks its student on these (README)
   n_evaluation: 100  # Sec. III: 100 experiments
   train_length: 80
   eval_length: 45
@@ -57,7 +57,7 @@ dagger:
   batch_size: 512
   learning_rate: 0.0001
   validate_every: 10
-  validation_episodes: 20   # all validation forests: a 10-forest score jumps by tens of points
+  validation_episodes: 100  # one swarm in each validation forest: 500 drones a score
 
 evaluate:
   episodes: 100
