@@ -12,6 +12,7 @@ from pathlib import Path
 
 HERE = Path(__file__).parent
 SCORES = HERE / (sys.argv[1] if len(sys.argv) > 1 else "scores")
+SHIPPED = HERE / "shipped_before"  # main at e93927a; reports/ now holds the adopted students
 THRESHOLD = 0.9038  # README: shipped 91.53 % minus the 1.15-point half-width, set before scoring
 
 
@@ -32,7 +33,7 @@ def row(name: str, runs: list[dict]) -> tuple[float, str]:
 new_total, old_total = [], []
 for v in (3, 5, 7):
     record = json.loads((SCORES / f"record_dagger_{v}ms.json").read_text())
-    shipped = json.loads(Path(f"reports/training/dagger_{v}ms.json").read_text())
+    shipped = json.loads((SHIPPED / f"record_dagger_{v}ms.json").read_text())
     print(f"{v} m/s: kept iteration {record['best_iteration']} (validation "
           f"{record['best_validation_success_rate']:.3f} on 500 drones), shipped "
           f"{shipped['best_iteration']} ({shipped['best_validation_success_rate']:.2f} on 100 drones, 20 forests)")
@@ -40,8 +41,8 @@ for v in (3, 5, 7):
                                                        str(SCORES / f"student_{v}ms_seed{{seed}}.json")))
     new_total.append(rate)
     print(text)
-    rate, text = row("  shipped", scores(Path(f"reports/eval/student_{v}ms.json"),
-                                         f"reports/generalization/student_{v}ms_seed{{seed}}.json"))
+    rate, text = row("  shipped", scores(SHIPPED / f"student_{v}ms.json",
+                                         str(SHIPPED / f"student_{v}ms_seed{{seed}}.json")))
     old_total.append(rate)
     print(text)
 new, old = sum(new_total) / 3, sum(old_total) / 3

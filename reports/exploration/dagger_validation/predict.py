@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).parent
-RUNS = {"100 drones, 20 forests (shipped)": "reports/curves/dagger_{v}ms.csv",
+RUNS = {"100 drones, 20 forests (shipped)": str(HERE / "shipped_before/curve_dagger_{v}ms.csv"),
         "500 drones, 20 forests": str(HERE / "scores/curve_dagger_{v}ms.csv"),
         "500 drones, 100 forests": str(HERE / "scores_100_forests/curve_dagger_{v}ms.csv")}
 
