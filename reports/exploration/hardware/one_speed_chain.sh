@@ -3,20 +3,27 @@
 # from scratch as `dvc repro` would, on 2 threads, in its own clone of main with its own venv.
 # Resumable: run the same command again after an interruption; the teacher resumes from its
 # checkpoints, finished stages are skipped, and every segment's wall time is appended to the log.
-# Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR
+# SEED (optional) replaces params.yaml's top-level seed in the clone: another draw of the same
+# training on the same forests (the forests stage does not rerun).
+# Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR [SEED]
 #   (DIR under main's ignored .checkpoints/ survives between sessions)
 set -euo pipefail
 v=$1
 dir=$2
+seed=${3:-}
 main=$(cd "$(dirname "$0")/../../.." && pwd)
 if [ ! -d "$dir/.git" ]; then
   git clone -q "$main" "$dir"
+  if [ -n "$seed" ]; then
+    sed -i "s/^seed: [0-9]*$/seed: $seed/" "$dir/params.yaml"
+    grep -q "^seed: $seed$" "$dir/params.yaml"
+  fi
   (cd "$dir" && bash setup.sh > setup.log 2>&1)
 fi
 cd "$dir"
 export PATH="$dir/.venv/bin:$PATH"
 log="chain_${v}ms.log"
-echo "# $(git log --oneline -1 | cut -c1-7), $(nproc) cores, $(grep "^threads:" params.yaml | cut -d"#" -f1)" >> "$log"
+echo "# $(git log --oneline -1 | cut -c1-7), $(nproc) cores, $(grep "^threads:" params.yaml | cut -d"#" -f1), $(grep "^seed:" params.yaml)" >> "$log"
 for stage in teacher student_pretrain dagger evaluate density; do
   if grep -q "^done $stage@$v" "$log"; then continue; fi
   start=$(date +%s)
