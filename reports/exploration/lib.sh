@@ -8,6 +8,8 @@
 #                                       params.yaml's threads (default 1)
 #     use_clone CLONE                   cd into CLONE with its src and main's venv first on the paths
 #     side_by_side STAGE V...           `replicate STAGE --speed V` for every V at once (STAGE_V.log)
+#     probes OUT NAME FIELD=VALUE...    teacher_probe.py's first 20 M decisions at 3, 5 and 7 m/s side
+#                                       by side on 1 thread, the final decay off, into OUT/NAME_<v>ms
 #     score POLICY V OUT                POLICY (teacher or student) at speed V, with its stage's
 #                                       record and curve, into the folder OUT
 #     teachers_from_probes HERE PROBES  the teachers not yet in HERE/teachers/, side by side, from the
@@ -43,6 +45,18 @@ side_by_side() {
     pids+=($!)
   done
   for pid in "${pids[@]}"; do wait "$pid"; done
+}
+
+probes() {
+  local out=$1 name=$2 pids=() v pid
+  shift 2
+  mkdir -p "$out"
+  for v in 3 5 7; do
+    "$main/.venv/bin/python" "$main/reports/exploration/teacher_probe.py" "$v" 20000000 1 \
+      "$out/${name}_${v}ms" learning_rate_decay_timesteps=0 "$@" > "$out/${name}_${v}ms.log" 2>&1 &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid"; done  # a failed probe fails the caller (set -e)
 }
 
 score() {
