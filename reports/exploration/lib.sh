@@ -7,10 +7,11 @@
 #     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH, set
 #                                       params.yaml's threads (default 1)
 #     use_clone CLONE                   cd into CLONE with its src and main's venv first on the paths
+#     at_once "V..." COMMAND...         `COMMAND... V` for every V at once
 #     side_by_side STAGE V...           `replicate STAGE --speed V` for every V at once (STAGE_V.log)
 #     probes OUT NAME FIELD=VALUE...    teacher_probe.py's first 20 M decisions at 3, 5 and 7 m/s side
 #                                       by side on 1 thread, the final decay off, into OUT/NAME_<v>ms
-#     score POLICY V OUT                POLICY (teacher or student) at speed V, with its stage's
+#     score POLICY OUT V                POLICY (teacher or student) at speed V, with its stage's
 #                                       record and curve, into the folder OUT
 #     teachers_from_probes HERE PROBES  the teachers not yet in HERE/teachers/, side by side, from the
 #                                       clone's checkpoints, else HERE/checkpoints/, else the probes'
@@ -36,15 +37,24 @@ use_clone() {
   export PYTHONPATH="$1/src" PATH="$main/.venv/bin:$PATH"
 }
 
-# A failed stage stops the caller (a plain `wait` would not).
-side_by_side() {
-  local stage=$1 pids=() v pid
+# `COMMAND... V` for every V of the list given first, all at once; a failed one stops the caller (a plain
+# `wait` would not).
+at_once() {
+  local speeds=$1 pids=() v pid
   shift
-  for v in "$@"; do
-    replicate "$stage" --speed "$v" >> "${stage}_$v.log" 2>&1 &
+  for v in $speeds; do
+    "$@" "$v" &
     pids+=($!)
   done
   for pid in "${pids[@]}"; do wait "$pid"; done
+}
+
+run_stage() {
+  replicate "$1" --speed "$2" >> "${1}_$2.log" 2>&1
+}
+
+side_by_side() {
+  at_once "${*:2}" run_stage "$1"
 }
 
 probes() {
@@ -60,7 +70,7 @@ probes() {
 }
 
 score() {
-  local policy=$1 v=$2 out=$3 stage=$1
+  local policy=$1 out=$2 v=$3 stage=$1
   [ "$policy" = student ] && stage=dagger
   mkdir -p "$out"
   bash "$main/reports/exploration/evaluate_fresh.sh" "data/models/${policy}_${v}ms" "$v" "$out/${policy}_${v}ms"
@@ -85,9 +95,11 @@ teachers_from_probes() {
       python "$main/reports/exploration/ppo_epochs/adopt_probe_checkpoint.py" "$v" "${probes}_${v}ms"
     fi
   done
-  if [ ${#to_train[@]} -gt 0 ]; then side_by_side teacher "${to_train[@]}"; fi
+  if [ ${#to_train[@]} -gt 0 ]; then
+    side_by_side teacher "${to_train[@]}"
+    at_once "${to_train[*]}" score teacher "$here/scores"
+  fi
   for v in "${to_train[@]}"; do
-    score teacher "$v" "$here/scores"
     cp -r "data/models/teacher_${v}ms" "$here/teachers/"  # last, once scored: a rerun skips it
   done
 }
@@ -97,8 +109,10 @@ students() {
   for v in ${SPEEDS:-3 5 7}; do
     [ -f "$here/scores/student_${v}ms_seed1002.json" ] || to_train+=("$v")
   done
-  if [ ${#to_train[@]} -gt 0 ]; then side_by_side dagger "${to_train[@]}"; fi
-  for v in "${to_train[@]}"; do score student "$v" "$here/scores"; done
+  if [ ${#to_train[@]} -gt 0 ]; then
+    side_by_side dagger "${to_train[@]}"
+    at_once "${to_train[*]}" score student "$here/scores"
+  fi
 }
 
 save_checkpoints() {

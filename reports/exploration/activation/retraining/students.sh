@@ -17,5 +17,5 @@ for v in "$@"; do
   if [ -f "$here/scores/student_${v}ms_seed1002.json" ]; then continue; fi
   rm -rf "data/models/teacher_${v}ms" && cp -r "$here/teachers/teacher_${v}ms" data/models/
   replicate dagger --speed "$v" >> "dagger_$v.log" 2>&1
-  score student "$v" "$here/scores"
+  score student "$here/scores" "$v"
 done
