@@ -32,6 +32,14 @@ def binned(curve: pd.DataFrame) -> pd.Series:
     return goals / curve.episodes.groupby(window).sum()
 
 
+def shipped_curve(v: int) -> pd.DataFrame:
+    """The training curve of the ent_coef 0 teacher at ``v`` m/s, which main shipped until the
+    entropy bonus (``entropy/retraining/adopt.sh`` keeps it in ``shipped_ent0/``) and which the
+    probes here were compared with."""
+    kept = HERE.parent / "entropy" / "retraining" / "shipped_ent0" / f"curve_teacher_{v}ms.csv"
+    return read_curve(kept if kept.exists() else ROOT / "reports" / "curves" / f"teacher_{v}ms.csv")
+
+
 def relu_curve(v: int, dirs: list[Path]) -> Path:
     """The first curve of the ReLU teacher at ``v`` m/s found in ``dirs``."""
     for d in dirs:
@@ -48,7 +56,7 @@ def main() -> None:
     for v in speeds:
         relu = relu_curve(v, dirs)
         ours = binned(read_curve(relu))
-        shipped = binned(read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
+        shipped = binned(shipped_curve(v))
         print(f"{v} m/s ({relu})")
         print("  decisions    ReLU   Tanh")
         for b in ours.index:

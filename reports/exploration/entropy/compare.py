@@ -15,7 +15,7 @@ import torch
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parent / "activation"))
-from compare_curves import ROOT, binned, read_curve  # noqa: E402
+from compare_curves import binned, read_curve, shipped_curve  # noqa: E402
 
 BASELINE = HERE.parent / "ppo_epochs" / "epochs3_20M"
 
@@ -43,7 +43,7 @@ def main() -> None:
         checkpoint = next((probe_dir / "checkpoint").glob("**/model.zip"))
         print(f"  log_std at 20 M: {log_std(checkpoint)}")
         ours = binned(read_curve(probe_dir / "curve.csv"))
-        shipped = binned(read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
+        shipped = binned(shipped_curve(v))
         print("  training success [%]  decisions  ent_coef 0.01  shipped")
         for b in ours.index:
             print(f"  {b * 4:28d}-{b * 4 + 4:2d} M  {100 * ours[b]:13.1f}  {100 * shipped[b]:7.1f}")

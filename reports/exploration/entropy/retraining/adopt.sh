@@ -4,13 +4,19 @@
 # become the teacher@v and dagger@v outputs, with their records and curves; `dvc commit` of those
 # stages, `dvc repro` of what follows them (evaluation, density, Table II, figures); and the
 # fresh-forest scores of reports/generalization/ from scores/, which were flown with the same
-# commands as reports/generalization/run.sh.
+# commands as reports/generalization/run.sh. The scores of the policies it replaces are kept first
+# in shipped_ent0/ (compare.py reads them there once main ships these).
 # Usage: bash reports/exploration/entropy/retraining/adopt.sh CLONE
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
 here=$main/reports/exploration/entropy/retraining
 clone=$1
 cd "$main"
+mkdir -p "$here/shipped_ent0"
+cp reports/eval/*.json reports/generalization/*.json reports/table2.md "$here/shipped_ent0/"
+for v in 3 5 7; do
+  for stage in teacher dagger; do cp "reports/curves/${stage}_${v}ms.csv" "$here/shipped_ent0/curve_${stage}_${v}ms.csv"; done
+done
 git apply --include=params.yaml "$here/../ent_coef_teacher.patch"
 for v in 3 5 7; do
   for policy in teacher student; do

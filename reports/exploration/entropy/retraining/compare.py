@@ -13,7 +13,7 @@ HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE.parent))
 sys.path.insert(0, str(HERE.parents[1] / "activation"))
 from compare import log_std  # noqa: E402  (../compare.py)
-from compare_curves import ROOT, binned, read_curve  # noqa: E402
+from compare_curves import ROOT, binned, read_curve, shipped_curve  # noqa: E402
 
 FAILURES = ("cylinder", "drone", "out_of_map", "time_out")
 RULE = {"teacher": +2.0, "student": -2.0}  # average over the speeds against the shipped, points
@@ -34,7 +34,10 @@ def ours(policy: str, v: int) -> dict:
 
 
 def shipped(policy: str, v: int) -> dict:
+    """The ent_coef 0 policies: main's until adopt.sh keeps their scores in shipped_ent0/."""
     name = f"{policy}_{v}ms"
+    if (HERE / "shipped_ent0").exists():
+        return pooled([HERE / "shipped_ent0" / f"{name}{s}.json" for s in ("", "_seed1001", "_seed1002")])
     return pooled([ROOT / "reports" / "eval" / f"{name}.json",
                    *(ROOT / "reports" / "generalization" / f"{name}_seed{s}.json" for s in (1001, 1002))])
 
@@ -67,7 +70,7 @@ for v in (3, 5, 7):
     if not curve_path.exists():
         continue
     mine = binned(read_curve(curve_path))
-    base = binned(read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv"))
+    base = binned(shipped_curve(v))
     print("  training success [%]  decisions  ent_coef 0.01  shipped")
     for b in mine.index:
         print(f"  {b * 4:28d}-{b * 4 + 4:3d} M  {100 * mine[b]:13.1f}  {100 * base[b]:7.1f}")
