@@ -57,16 +57,16 @@ side_by_side() {
   at_once "${*:2}" run_stage "$1"
 }
 
+# One 20 M probe: `probe OUT NAME FIELD=VALUE... V`, V last so that at_once can add it.
+probe() {
+  local out=$1 name=$2 v=${!#}
+  "$main/.venv/bin/python" "$main/reports/exploration/teacher_probe.py" "$v" 20000000 1 \
+    "$out/${name}_${v}ms" learning_rate_decay_timesteps=0 "${@:3:$#-3}" > "$out/${name}_${v}ms.log" 2>&1
+}
+
 probes() {
-  local out=$1 name=$2 pids=() v pid
-  shift 2
-  mkdir -p "$out"
-  for v in 3 5 7; do
-    "$main/.venv/bin/python" "$main/reports/exploration/teacher_probe.py" "$v" 20000000 1 \
-      "$out/${name}_${v}ms" learning_rate_decay_timesteps=0 "$@" > "$out/${name}_${v}ms.log" 2>&1 &
-    pids+=($!)
-  done
-  for pid in "${pids[@]}"; do wait "$pid"; done  # a failed probe fails the caller (set -e)
+  mkdir -p "$1"
+  at_once "3 5 7" probe "$@"
 }
 
 score() {

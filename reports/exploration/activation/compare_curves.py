@@ -33,11 +33,8 @@ def binned(curve: pd.DataFrame) -> pd.Series:
 
 
 def shipped_curve(v: int) -> pd.DataFrame:
-    """The training curve of the ent_coef 0 teacher at ``v`` m/s, which main shipped until the
-    entropy bonus (``entropy/retraining/adopt.sh`` keeps it in ``shipped_ent0/``) and which the
-    probes here were compared with."""
-    kept = HERE.parent / "entropy" / "retraining" / "shipped_ent0" / f"curve_teacher_{v}ms.csv"
-    return read_curve(kept if kept.exists() else ROOT / "reports" / "curves" / f"teacher_{v}ms.csv")
+    """The training curve of the shipped teacher at ``v`` m/s, which the probes are compared with."""
+    return read_curve(ROOT / "reports" / "curves" / f"teacher_{v}ms.csv")
 
 
 def relu_curve(v: int, dirs: list[Path]) -> Path:

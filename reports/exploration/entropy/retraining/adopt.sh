@@ -4,8 +4,8 @@
 # become the teacher@v and dagger@v outputs, with their records and curves; `dvc commit` of those
 # stages, `dvc repro` of what follows them (evaluation, density, Table II, figures); and the
 # fresh-forest scores of reports/generalization/ from scores/, which were flown with the same
-# commands as reports/generalization/run.sh. The scores of the policies it replaces are kept first
-# in shipped_ent0/ (compare.py reads them there once main ships these).
+# commands as reports/generalization/run.sh. The scores and curves of the policies it replaces are
+# kept first in shipped_ent0/. Not run: the students missed the rule (../README.md).
 # Usage: bash reports/exploration/entropy/retraining/adopt.sh CLONE
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)

@@ -34,10 +34,7 @@ def ours(policy: str, v: int) -> dict:
 
 
 def shipped(policy: str, v: int) -> dict:
-    """The ent_coef 0 policies: main's until adopt.sh keeps their scores in shipped_ent0/."""
     name = f"{policy}_{v}ms"
-    if (HERE / "shipped_ent0").exists():
-        return pooled([HERE / "shipped_ent0" / f"{name}{s}.json" for s in ("", "_seed1001", "_seed1002")])
     return pooled([ROOT / "reports" / "eval" / f"{name}.json",
                    *(ROOT / "reports" / "generalization" / f"{name}_seed{s}.json" for s in (1001, 1002))])
 
