@@ -1,6 +1,7 @@
 """How the teachers' actions differ, ReLU against Tanh: the share of action components at the
 action box's edge and how much an action changes from one decision to the next, flying the teacher
-alone (DAgger's beta^i = 1) in the training forests.
+alone (DAgger's beta^i = 1) in the training forests; and the 10th / 50th / 90th percentiles of the
+unclipped mean's size per axis, how far past the clip the actor's mean goes.
 
 Why: DAgger's imitation loss (Eq. 6) with a ReLU teacher is 1.5-3 times the Tanh teacher's.
 Needs relu_teacher.patch's policies.py (a clone's src on PYTHONPATH) to load a ReLU teacher.
@@ -11,6 +12,7 @@ Needs relu_teacher.patch's policies.py (a clone's src on PYTHONPATH) to load a R
 import sys
 
 import numpy as np
+import torch
 
 from replicate.policies import load_policy
 from replicate.world.config import WorldConfig
@@ -26,9 +28,12 @@ for path in sys.argv[2:]:
     config = WorldConfig(speed=speed, length=forests.length, **teacher.interface)
     world = SwarmWorld(config, forests, N_ENVS, seed=0, respawn=True)
     world.reset()
-    actions, changes, previous = [], [], None
+    actions, means, changes, previous = [], [], [], None
     for _ in range(STEPS):
-        action = teacher.act(world.teacher_observation())
+        obs = world.teacher_observation()
+        action = teacher.act(obs)
+        with torch.no_grad():
+            means.append(teacher.net(torch.as_tensor(teacher.normalization(obs))).numpy())
         if previous is not None:
             changes.append(np.abs(action - previous))
         actions.append(action)
@@ -37,7 +42,9 @@ for path in sys.argv[2:]:
         world.restart(done)
         previous = np.where(done[..., None], np.nan, action)  # no change across a restart
     a, d = np.stack(actions).reshape(-1, 3), np.stack(changes).reshape(-1, 3)
+    mean_size = np.percentile(np.abs(np.stack(means).reshape(-1, 3)), [10, 50, 90], axis=0).round(2)
     print(f"{path} ({teacher.meta.get('activation', 'tanh')}): "
           f"at the edge (|a| > 0.99) x/y/z {np.round(100 * (np.abs(a) > 0.99).mean(0), 1)} %, "
           f"mean |a| {np.round(np.abs(a).mean(0), 3)}, "
-          f"mean |a_t - a_t-1| {np.round(np.nanmean(d, 0), 3)}")
+          f"mean |a_t - a_t-1| {np.round(np.nanmean(d, 0), 3)}, "
+          f"|unclipped mean| 10/50/90th percentiles x/y/z {mean_size.T.tolist()}")
