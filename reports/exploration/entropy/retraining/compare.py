@@ -1,6 +1,7 @@
 """The 100 M ent_coef 0.01 teachers and their students against the shipped policies over 300
 forests (evaluation forests, seeds 1001 and 1002), the adoption rule of ../README.md, the action
-noise the teachers ended with, and training success per 4 M decisions.
+noise the teachers ended with, and training success per 4 M decisions. ``report`` does the same
+for another retraining folder (``../../fixed_std/retraining/compare.py``).
 
     python reports/exploration/entropy/retraining/compare.py     # from the repository root
 """
@@ -28,9 +29,9 @@ def pooled(paths: list[Path]) -> dict:
             "mean_vx": runs[0]["mean_vx"]}
 
 
-def ours(policy: str, v: int) -> dict:
+def ours(here: Path, policy: str, v: int) -> dict:
     name = f"{policy}_{v}ms"
-    return pooled([HERE / "scores" / f"{name}{s}.json" for s in ("", "_seed1001", "_seed1002")])
+    return pooled([here / "scores" / f"{name}{s}.json" for s in ("", "_seed1001", "_seed1002")])
 
 
 def shipped(policy: str, v: int) -> dict:
@@ -39,35 +40,42 @@ def shipped(policy: str, v: int) -> dict:
                    *(ROOT / "reports" / "generalization" / f"{name}_seed{s}.json" for s in (1001, 1002))])
 
 
-print("\n# 100 M decisions, 300 forests (1,500 drones) per policy")
-for policy in ("teacher", "student"):
-    gains = []
-    for v in (3, 5, 7):
-        if not (HERE / "scores" / f"{policy}_{v}ms_seed1002.json").exists():
-            print(f"{policy} {v} m/s: not scored yet")
-            continue
-        a, b = ours(policy, v), shipped(policy, v)
-        gains.append(a["success"] - b["success"])
-        print(f"{policy} {v} m/s: ent_coef 0.01 {a['success']:.2f} % against shipped {b['success']:.2f} % "
-              f"({gains[-1]:+.2f}); mean v_x on the evaluation forests {a['mean_vx']:.2f} against {b['mean_vx']:.2f}")
-        for label, run in (("ent_coef 0.01", a), ("shipped", b)):
-            print(f"  failures cylinder / drone / map / time-out, {label}: "
-                  + " / ".join(str(run["failures"][k]) for k in FAILURES))
-    if len(gains) == 3:
-        average = sum(gains) / 3
-        print(f"{policy}s: {average:+.2f} points on average; the rule asks for {RULE[policy]:+.1f}: "
-              f"{'met' if average >= RULE[policy] else 'NOT met'}")
+def report(here: Path, label: str) -> None:
+    """Print the comparison for the retraining folder ``here`` (its scores/ and checkpoints/),
+    its policies named ``label``."""
+    print("\n# 100 M decisions, 300 forests (1,500 drones) per policy")
+    for policy in ("teacher", "student"):
+        gains = []
+        for v in (3, 5, 7):
+            if not (here / "scores" / f"{policy}_{v}ms_seed1002.json").exists():
+                print(f"{policy} {v} m/s: not scored yet")
+                continue
+            a, b = ours(here, policy, v), shipped(policy, v)
+            gains.append(a["success"] - b["success"])
+            print(f"{policy} {v} m/s: {label} {a['success']:.2f} % against shipped {b['success']:.2f} % "
+                  f"({gains[-1]:+.2f}); mean v_x on the evaluation forests {a['mean_vx']:.2f} against {b['mean_vx']:.2f}")
+            for name, run in ((label, a), ("shipped", b)):
+                print(f"  failures cylinder / drone / map / time-out, {name}: "
+                      + " / ".join(str(run["failures"][k]) for k in FAILURES))
+        if len(gains) == 3:
+            average = sum(gains) / 3
+            print(f"{policy}s: {average:+.2f} points on average; the rule asks for {RULE[policy]:+.1f}: "
+                  f"{'met' if average >= RULE[policy] else 'NOT met'}")
 
-print("\n# the teachers at 100 M")
-for v in (3, 5, 7):
-    model = HERE / "checkpoints" / f"teacher_{v}ms" / "model.zip"  # the last, saved by `run.sh CLONE save`
-    if model.exists():
-        print(f"{v} m/s: log_std (x, y, z) {log_std(model)}")
-    curve_path = HERE / "scores" / f"curve_teacher_{v}ms.csv"
-    if not curve_path.exists():
-        continue
-    mine = binned(read_curve(curve_path))
-    base = binned(shipped_curve(v))
-    print("  training success [%]  decisions  ent_coef 0.01  shipped")
-    for b in mine.index:
-        print(f"  {b * 4:28d}-{b * 4 + 4:3d} M  {100 * mine[b]:13.1f}  {100 * base[b]:7.1f}")
+    print("\n# the teachers at 100 M")
+    for v in (3, 5, 7):
+        model = here / "checkpoints" / f"teacher_{v}ms" / "model.zip"  # the last, saved by `run.sh CLONE save`
+        if model.exists():
+            print(f"{v} m/s: log_std (x, y, z) {log_std(model)}")
+        curve_path = here / "scores" / f"curve_teacher_{v}ms.csv"
+        if not curve_path.exists():
+            continue
+        mine = binned(read_curve(curve_path))
+        base = binned(shipped_curve(v))
+        print(f"  training success [%]  decisions  {label}  shipped")
+        for b in mine.index:
+            print(f"  {b * 4:28d}-{b * 4 + 4:3d} M  {100 * mine[b]:{len(label)}.1f}  {100 * base[b]:7.1f}")
+
+
+if __name__ == "__main__":
+    report(HERE, "ent_coef 0.01")
