@@ -22,6 +22,12 @@
 #     continue_probes HERE PATCH PROBES CLONE [save]
 #                                       all of it: make_clone CLONE PATCH, teachers_from_probes, then
 #                                       students; with `save`, save_checkpoints only
+#     adopt HERE CLONE KEEP "STAGE..." APPLY...
+#                                       into main, once a rule is met: keep the shipped scores and
+#                                       curves in HERE/KEEP/, `git apply APPLY...` (a patch and its
+#                                       options), CLONE's teachers and students as the stage outputs,
+#                                       HERE/scores/ as reports/generalization/, `dvc commit` of the
+#                                       teacher and dagger stages and of STAGE..., then `dvc repro`
 
 make_clone() {
   local clone=$1 patch=$2 threads=${3:-1}
@@ -134,4 +140,34 @@ continue_probes() {
   use_clone "$clone"
   teachers_from_probes "$here" "$probes"
   students "$here"
+}
+
+adopt() {
+  local here=$1 clone=$2 keep=$3 stages=$4 v policy stage
+  shift 4
+  cd "$main"
+  export PATH="$main/.venv/bin:$PATH"
+  mkdir -p "$here/$keep"
+  cp reports/eval/*.json reports/generalization/*.json reports/table2.md "$here/$keep/"
+  for v in 3 5 7; do
+    for stage in teacher dagger; do cp "reports/curves/${stage}_${v}ms.csv" "$here/$keep/curve_${stage}_${v}ms.csv"; done
+  done
+  git apply "$@"
+  for v in 3 5 7; do
+    for policy in teacher student; do
+      rm -rf "data/models/${policy}_${v}ms"
+      cp -r "$clone/data/models/${policy}_${v}ms" data/models/
+      # flown with reports/generalization/run.sh's commands (evaluate_fresh.sh)
+      cp "$here/scores/${policy}_${v}ms_seed1001.json" "$here/scores/${policy}_${v}ms_seed1002.json" \
+        reports/generalization/
+    done
+    for stage in teacher dagger; do
+      cp "$clone/reports/training/${stage}_${v}ms.json" reports/training/
+      cp "$clone/reports/curves/${stage}_${v}ms.csv" reports/curves/
+    done
+  done
+  # shellcheck disable=SC2086  # STAGE... is a list
+  dvc commit -f teacher@3 teacher@5 teacher@7 dagger@3 dagger@5 dagger@7 $stages
+  dvc repro
+  dvc status
 }
