@@ -25,8 +25,9 @@
 #     adopt HERE CLONE KEEP "STAGE..." APPLY...
 #                                       into main, once a rule is met: keep the shipped scores and
 #                                       curves in HERE/KEEP/, `git apply APPLY...` (a patch and its
-#                                       options), CLONE's teachers and students as the stage outputs,
-#                                       HERE/scores/ as reports/generalization/, `dvc commit` of the
+#                                       options), HERE/teachers/ and CLONE's students as the stage
+#                                       outputs with the records and curves in HERE/scores/, its
+#                                       fresh-forest scores as reports/generalization/, `dvc commit` of the
 #                                       teacher and dagger stages and of STAGE..., then `dvc repro`
 
 make_clone() {
@@ -154,16 +155,18 @@ adopt() {
   done
   git apply "$@"
   for v in 3 5 7; do
+    rm -rf "data/models/teacher_${v}ms" "data/models/student_${v}ms"
+    cp -r "$here/teachers/teacher_${v}ms" "$clone/data/models/student_${v}ms" data/models/
     for policy in teacher student; do
-      rm -rf "data/models/${policy}_${v}ms"
-      cp -r "$clone/data/models/${policy}_${v}ms" data/models/
       # flown with reports/generalization/run.sh's commands (evaluate_fresh.sh)
       cp "$here/scores/${policy}_${v}ms_seed1001.json" "$here/scores/${policy}_${v}ms_seed1002.json" \
         reports/generalization/
     done
+    # from scores/, where score() copied them beside the policy: a clone that took its teachers
+    # from HERE/teachers/ holds main's teacher records, not theirs
     for stage in teacher dagger; do
-      cp "$clone/reports/training/${stage}_${v}ms.json" reports/training/
-      cp "$clone/reports/curves/${stage}_${v}ms.csv" reports/curves/
+      cp "$here/scores/record_${stage}_${v}ms.json" "reports/training/${stage}_${v}ms.json"
+      cp "$here/scores/curve_${stage}_${v}ms.csv" "reports/curves/${stage}_${v}ms.csv"
     done
   done
   # shellcheck disable=SC2086  # STAGE... is a list
