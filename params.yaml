@@ -30,6 +30,7 @@ teacher:             # Table I where it works; the deviations are measured in th
   vf_coef: 0.5
   net_arch: [256, 256]   # Table I: [512, 512]; a third of the update's cost (README)
   log_std_init: -1.5     # SB3: 0, i.e. +-15 m/s^2 white noise at the start
+  log_std_fixed: true    # Table I: learned (reports/exploration/fixed_std/)
   curriculum_timesteps: 10000000  # forests densify over the first 10 M decisions...
   curriculum_start: 0.1           # ...from 10 % of their cylinders
   reward_clip: 1000.0    # SB3: 10, which clips -1000 and -450 alike

@@ -114,6 +114,7 @@ def test_stage_without_its_inputs_names_the_stage_to_run(tmp_path):
      r"teacher.learning_rate_settle_timesteps = 1000\]"),
     ("teacher", "learning_rate_start", 0.0, r"teacher.learning_rate_start must be in \(0"),
     ("teacher", "restart_together_share", 1.5, r"teacher.restart_together_share must be in \[0, 1\]"),
+    ("teacher", "log_std_fixed", 1, "teacher.log_std_fixed must be true or false, got 1"),
 ])
 def test_bad_params_stop_before_training(tmp_path, section, key, value, match):
     params = yaml.safe_load((ROOT / "params-tiny.yaml").read_text())

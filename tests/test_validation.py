@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import torch
 
 import replicate
 from replicate import SwarmWorld, WorldConfig, generate_forests, Stream
@@ -162,3 +163,26 @@ def test_a_resumed_run_keeps_its_learning_rate_schedule(tmp_path):
     assert resumed.lr_schedule(1.0) == pytest.approx(1e-3)
     assert resumed.lr_schedule(0.875) == pytest.approx(6.5e-4)
     assert resumed.lr_schedule(0.5) == pytest.approx(3e-4)
+
+
+@pytest.mark.parametrize("fixed", [True, False])
+def test_log_std_fixed_holds_the_noise_through_training_and_a_resume(tmp_path, config, forests, fixed):
+    from stable_baselines3 import PPO
+
+    from replicate.training.ppo import PPORun, train_ppo
+
+    def trained(total: int):
+        run = PPORun(name="teacher", observation="teacher", total_timesteps=total, n_envs=1,
+                     n_steps=8, batch_size=20, n_epochs=2, learning_rate=1e-2, net_arch=[8],
+                     value_arch=[8], checkpoint_every=1, seed=0, log_std_init=-1.5,
+                     log_std_fixed=fixed)
+        train_ppo(run, config, forests, tmp_path, "f")
+        return PPO.load(tmp_path / "model.zip", device="cpu").policy
+
+    first = trained(40)
+    actor_before = first.action_net.weight.detach().clone()
+    resumed = trained(80)  # the same fingerprint and a raised budget: continued from the checkpoint
+    assert not torch.equal(resumed.action_net.weight, actor_before)
+    for policy in (first, resumed):
+        held = torch.allclose(policy.log_std, torch.full((3,), -1.5))
+        assert held == fixed

@@ -46,6 +46,10 @@ class Section:
             values = value if isinstance(value, list) else [value]
             if isinstance(value, list) and not value:
                 raise ValueError(f"{key} must be a non-empty list")
+            if isinstance(f.default, bool):
+                if not isinstance(value, bool):
+                    raise ValueError(f"{key} must be true or false, got {value!r}")
+                continue
             for v in values:
                 if isinstance(v, bool) or not isinstance(v, (int, float)):
                     raise ValueError(f"{key} must be a number in {_interval(low, high, open_low)}, "
@@ -126,6 +130,8 @@ class TeacherParams(Section):
     """share of the cylinders present when the curriculum starts"""
     reward_clip: float = spec(10.0, 0, open_low=True)
     """normalised rewards are clipped to +-this; at SB3's 10, -1000 and -450 both clip to -10"""
+    log_std_fixed: bool = False
+    """hold the log std at log_std_init instead of learning it (Table I: learned)"""
     restart_together_share: float = spec(0.0, 0, 1)
     """share of the training swarms that restart as a whole (new forest, new start) once any
     drone ends, its other drones truncated; the rest restart drones one by one (0: all)"""

@@ -57,6 +57,8 @@ class PPORun:
     """stop early once a rollout's mean v_x reaches this (student pre-training)"""
     log_std_init: float = 0.0
     """initial log standard deviation of the Gaussian policy"""
+    log_std_fixed: bool = False
+    """hold the log standard deviation at log_std_init instead of learning it"""
     curriculum_timesteps: int = 0
     """interactions over which the forests densify from curriculum_start to the pinned
     density (0: no curriculum)"""
@@ -193,13 +195,15 @@ def make_ppo(run: PPORun, env: SwarmVecEnv) -> PPO:
     :return: the untrained model; ``model.get_env()`` is the normalised VecEnv
     """
     venv = VecNormalize(VecMonitor(env), gamma=run.gamma, clip_reward=run.reward_clip)
-    return PPO(
+    model = PPO(
         "MlpPolicy", venv, learning_rate=learning_rate(run), n_steps=run.n_steps,
         batch_size=run.batch_size, n_epochs=run.n_epochs, gamma=run.gamma,
         gae_lambda=run.gae_lambda, clip_range=run.clip_range, ent_coef=run.ent_coef,
         vf_coef=run.vf_coef, seed=run.seed, device="cpu",
         policy_kwargs={"net_arch": {"pi": run.net_arch, "vf": run.value_arch},
                        "log_std_init": run.log_std_init})
+    model.policy.log_std.requires_grad_(not run.log_std_fixed)
+    return model
 
 
 def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Path,
@@ -223,6 +227,7 @@ def train_ppo(run: PPORun, config: WorldConfig, forests: Forests, checkpoint: Pa
         # The schedule is rebuilt for this run's total: a raised budget continues the run.
         model = PPO.load(checkpoint / "model.zip", env=venv, device="cpu",
                          learning_rate=learning_rate(run))
+        model.policy.log_std.requires_grad_(not run.log_std_fixed)  # not saved in model.zip
         curve, wall_before = state["curve"], state["wall_time_s"]
         tqdm.write(f"{run.name}: resuming from {state['interactions']:,} interactions")
     else:
