@@ -5,13 +5,29 @@
 # checkpoints, finished stages are skipped, and every segment's wall time is appended to the log.
 # SEED (optional) replaces params.yaml's top-level seed in the clone: another draw of the same
 # training on the same forests (the forests stage does not rerun).
-# Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR [SEED]
+# SAVED (optional) carries the teacher's checkpoint and the chain's log across sessions: a new DIR
+# starts from SAVED when it holds them, and with `save` the running teacher is paused while they are
+# copied into SAVED, then resumed (commit SAVED before the session ends).
+# Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR [SEED [SAVED [save]]]
 #   (DIR under main's ignored .checkpoints/ survives between sessions)
 set -euo pipefail
 v=$1
 dir=$2
 seed=${3:-}
+saved=${4:-}
 main=$(cd "$(dirname "$0")/../../.." && pwd)
+log="chain_${v}ms.log"
+checkpoint=".checkpoints/teacher_${v}ms"
+files="model.zip state.json vecnormalize.pkl"
+if [ "${5:-}" = save ]; then
+  pids=$(pgrep -f "replicate teacher --speed $v" || true)
+  [ -n "$pids" ] && kill -STOP $pids
+  mkdir -p "$saved"
+  for f in $files; do cp "$dir/$checkpoint/$f" "$saved/"; done
+  cp "$dir/$log" "$saved/"
+  [ -n "$pids" ] && kill -CONT $pids
+  exit 0
+fi
 if [ ! -d "$dir/.git" ]; then
   git clone -q "$main" "$dir"
   if [ -n "$seed" ]; then
@@ -19,10 +35,15 @@ if [ ! -d "$dir/.git" ]; then
     grep -q "^seed: $seed$" "$dir/params.yaml"
   fi
   (cd "$dir" && bash setup.sh > setup.log 2>&1)
+  if [ -n "$saved" ] && [ -f "$saved/state.json" ]; then
+    mkdir -p "$dir/$checkpoint"
+    for f in $files; do cp "$saved/$f" "$dir/$checkpoint/"; done
+    cp "$saved/$log" "$dir/"
+    echo "resumed in a new clone from $saved" >> "$dir/$log"
+  fi
 fi
 cd "$dir"
 export PATH="$dir/.venv/bin:$PATH"
-log="chain_${v}ms.log"
 echo "# $(git log --oneline -1 | cut -c1-7), $(nproc) cores, $(grep "^threads:" params.yaml | cut -d"#" -f1), $(grep "^seed:" params.yaml)" >> "$log"
 for stage in teacher student_pretrain dagger evaluate density; do
   if grep -q "^done $stage@$v" "$log"; then continue; fi
