@@ -20,7 +20,7 @@ log="chain_${v}ms.log"
 checkpoint=".checkpoints/teacher_${v}ms"
 files="model.zip state.json vecnormalize.pkl"
 if [ "${5:-}" = save ]; then
-  pids=$(pgrep -f "replicate teacher --speed $v" || true)
+  pids=$(pgrep -f "$dir/.venv/bin/replicate teacher --speed $v" || true)  # this DIR's teacher only
   [ -n "$pids" ] && kill -STOP $pids
   mkdir -p "$saved"
   for f in $files; do cp "$dir/$checkpoint/$f" "$saved/"; done
