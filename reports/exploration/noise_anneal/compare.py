@@ -1,6 +1,8 @@
 """The teachers whose held noise falls over the final anneal, and their students, against the
 shipped policies over 300 forests (evaluation forests, seeds 1001 and 1002): conditions 1 and 2 of
-the rule in README.md, and training success per 4 M decisions from 72 M on. Condition 3 is
+the rule in README.md, the control (control.sh: main's recipe continued from the same 73 M
+checkpoints on the same machine) where it was scored, and training success per 4 M decisions from
+72 M on. Condition 3 is
 ``../activation/teacher_actions.py``'s output (teacher_actions.txt).
 
     python reports/exploration/noise_anneal/compare.py     # from the repository root
@@ -32,7 +34,12 @@ def main() -> None:
             print(f"{policy} {v} m/s: falling noise {a['success']:.2f} % against shipped {b['success']:.2f} % "
                   f"({a['success'] - b['success']:+.2f}); mean v_x on the evaluation forests "
                   f"{a['mean_vx']:.2f} against {b['mean_vx']:.2f}")
-            for name, run in (("falling noise", a), ("shipped", b)):
+            runs = [("falling noise", a), ("shipped", b)]
+            if (HERE / "control" / "scores" / f"{policy}_{v}ms_seed1002.json").exists():
+                c = entropy["ours"](HERE / "control", policy, v)
+                runs.append(("control", c))
+                print(f"  control {c['success']:.2f} % (mean v_x on the evaluation forests {c['mean_vx']:.2f})")
+            for name, run in runs:
                 print(f"  failures cylinder / drone / map / time-out, {name}: "
                       + " / ".join(str(run["failures"][k]) for k in FAILURES))
         if len(ours_all) == len(SPEEDS):
