@@ -3,8 +3,9 @@
 # checkpoints (commit 91da18a) to 100 M, in a clone of main with `threads: 1`, SPEEDS (default
 # "5 7") side by side, each teacher scored like run.sh's into control/scores/. The shipped teachers
 # are this same continuation made on other machines, so the two differ only by floating point:
-# how far apart they land is how much a continuation from 73 M moves by chance. Teachers only.
-# Usage: bash reports/exploration/noise_anneal/control.sh CLONE
+# how far apart they land is how much a continuation from 73 M moves by chance. With `students`,
+# then DAgger from each control teacher and the shipped pre-trained student, scored the same way.
+# Usage: bash reports/exploration/noise_anneal/control.sh CLONE [students]
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../.." && pwd)
 here=$main/reports/exploration/noise_anneal/control
@@ -25,3 +26,4 @@ for v in $SPEEDS; do
   done
 done
 teachers_from_probes "$here" none
+if [ "${2:-}" = students ]; then students "$here"; fi
