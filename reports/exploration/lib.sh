@@ -4,8 +4,11 @@
 # teachers/ and (by save_checkpoints) checkpoints/. SPEEDS (default "3 5 7") picks the speeds the
 # steps below train, THREADS (default 1) the torch threads of a new clone.
 #
-#     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH, set
-#                                       params.yaml's threads (default 1)
+#     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH (none if
+#                                       empty), set params.yaml's threads (default 1)
+#     committed_checkpoint COMMIT DIR DEST
+#                                       the resumable teacher checkpoint committed in main's DIR at
+#                                       COMMIT, written into the folder DEST
 #     use_clone CLONE                   cd into CLONE with its src and main's venv first on the paths
 #     at_once "V..." COMMAND...         `COMMAND... V` for every V at once
 #     side_by_side STAGE V...           `replicate STAGE --speed V` for every V at once (STAGE_V.log)
@@ -34,9 +37,17 @@ make_clone() {
   local clone=$1 patch=$2 threads=${3:-1}
   if [ ! -d "$clone" ]; then
     git clone -q "$main" "$clone"
-    git -C "$clone" apply "$patch"
+    [ -z "$patch" ] || git -C "$clone" apply "$patch"
     sed -i "s/^threads: 2 /threads: $threads /" "$clone/params.yaml"
   fi
+}
+
+committed_checkpoint() {
+  local commit=$1 dir=$2 dest=$3 f
+  mkdir -p "$dest"
+  for f in model.zip state.json vecnormalize.pkl; do
+    git -C "$main" show "$commit:$dir/$f" > "$dest/$f"
+  done
 }
 
 use_clone() {

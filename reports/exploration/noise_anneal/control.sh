@@ -12,18 +12,12 @@ here=$main/reports/exploration/noise_anneal/control
 source "$main/reports/exploration/lib.sh"
 export SPEEDS=${SPEEDS:-5 7}
 clone=$1
-if [ ! -d "$clone" ]; then
-  git clone -q "$main" "$clone"
-  sed -i "s/^threads: 2 /threads: 1 /" "$clone/params.yaml"
-fi
+make_clone "$clone" "" 1
 use_clone "$clone"
 for v in $SPEEDS; do
   [ -f ".checkpoints/teacher_${v}ms/state.json" ] && continue
-  mkdir -p ".checkpoints/teacher_${v}ms"
-  for f in model.zip state.json vecnormalize.pkl; do  # main's own fingerprint: resumed as it is
-    git -C "$main" show "91da18a:reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms/$f" \
-      > ".checkpoints/teacher_${v}ms/$f"
-  done
+  # main's own fingerprint: resumed as it is
+  committed_checkpoint 91da18a "reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms" ".checkpoints/teacher_${v}ms"
 done
 teachers_from_probes "$here" none
 if [ "${2:-}" = students ]; then students "$here"; fi

@@ -25,9 +25,7 @@ for v in $SPEEDS; do
   if [ -f ".checkpoints/teacher_${v}ms/state.json" ] || [ -d "$here/checkpoints/teacher_${v}ms" ] \
       || [ -d "$here/teachers/teacher_${v}ms" ]; then continue; fi
   at73=$(mktemp -d)
-  for f in model.zip state.json vecnormalize.pkl; do
-    git -C "$main" show "91da18a:reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms/$f" > "$at73/$f"
-  done
+  committed_checkpoint 91da18a "reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms" "$at73"
   python "$here/hand_over.py" "$v" "$at73"
   rm -rf "$at73"
 done
