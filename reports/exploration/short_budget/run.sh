@@ -18,6 +18,9 @@
 # Each finished teacher is copied into $here/teachers_<tag>/ (commit it), so a later clone reuses it.
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../.." && pwd)
+# for committed_checkpoint (this script's own side_by_side and score below replace lib.sh's, since each
+# budget has its own params file and scores folder)
+source "$main/reports/exploration/lib.sh"
 here=reports/exploration/short_budget
 clone=$1
 budget_3_5=${2:-52000000}
@@ -32,10 +35,8 @@ if [ ! -d "$clone" ]; then
     if [ -d "$saved" ]; then
       cp "$saved"/{model.zip,state.json,vecnormalize.pkl} "$clone/.checkpoints/teacher_${v}ms/"
     else  # the checkpoints of commit 8cf28c5: 32 / 32 / 46 M decisions
-      for f in model.zip state.json vecnormalize.pkl; do
-        git -C "$main" show "8cf28c5:reports/exploration/ppo_epochs/retraining/checkpoints/teacher_${v}ms/$f" \
-          > "$clone/.checkpoints/teacher_${v}ms/$f"
-      done
+      committed_checkpoint 8cf28c5 "reports/exploration/ppo_epochs/retraining/checkpoints/teacher_${v}ms" \
+        "$clone/.checkpoints/teacher_${v}ms"
     fi
   done
 fi
