@@ -8,6 +8,8 @@
 # SAVED (optional) carries the teacher's checkpoint and the chain's log across sessions: a new DIR
 # starts from SAVED when it holds them, and with `save` the running teacher is paused while they are
 # copied into SAVED, then resumed (commit SAVED before the session ends).
+# STAGES (optional, environment) runs only those stages, in that order, e.g. "student_pretrain dagger"
+# in an existing DIR whose teacher is kept.
 # Usage: bash reports/exploration/hardware/one_speed_chain.sh SPEED DIR [SEED [SAVED [save]]]
 #   (DIR under main's ignored .checkpoints/ survives between sessions)
 set -euo pipefail
@@ -45,7 +47,7 @@ fi
 cd "$dir"
 export PATH="$dir/.venv/bin:$PATH"
 echo "# $(git log --oneline -1 | cut -c1-7), $(nproc) cores, $(grep "^threads:" params.yaml | cut -d"#" -f1), $(grep "^seed:" params.yaml)" >> "$log"
-for stage in teacher student_pretrain dagger evaluate density; do
+for stage in ${STAGES:-teacher student_pretrain dagger evaluate density}; do
   if grep -q "^done $stage@$v" "$log"; then continue; fi
   start=$(date +%s)
   echo "start $stage@$v $start" >> "$log"
