@@ -22,6 +22,9 @@
 #     students HERE                     DAgger from HERE/teachers/ side by side for each speed not
 #                                       scored yet, then scored
 #     save_checkpoints CLONE HERE       the clone's resumable teacher checkpoints into HERE/checkpoints/
+#     hand_over_73M HERE HAND_OVER      for each speed not started yet, the held-noise run's checkpoint at
+#                                       73 M decisions (commit 91da18a) through `python HAND_OVER V DIR`
+#                                       into the clone's .checkpoints/
 #     continue_probes HERE PATCH PROBES CLONE [save]
 #                                       all of it: make_clone CLONE PATCH, teachers_from_probes, then
 #                                       students; with `save`, save_checkpoints only
@@ -139,6 +142,18 @@ save_checkpoints() {
     [ -f "$clone/.checkpoints/teacher_${v}ms/state.json" ] || continue
     mkdir -p "$here/checkpoints/teacher_${v}ms"
     cp "$clone/.checkpoints/teacher_${v}ms"/{model.zip,state.json,vecnormalize.pkl} "$here/checkpoints/teacher_${v}ms/"
+  done
+}
+
+hand_over_73M() {
+  local here=$1 hand_over=$2 v at73
+  for v in ${SPEEDS:-3 5 7}; do
+    if [ -f ".checkpoints/teacher_${v}ms/state.json" ] || [ -d "$here/checkpoints/teacher_${v}ms" ] \
+        || [ -d "$here/teachers/teacher_${v}ms" ]; then continue; fi
+    at73=$(mktemp -d)
+    committed_checkpoint 91da18a "reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms" "$at73"
+    python "$hand_over" "$v" "$at73"
+    rm -rf "$at73"
   done
 }
 

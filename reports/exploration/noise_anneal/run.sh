@@ -21,13 +21,6 @@ if [ "${2:-}" = save ]; then
 fi
 make_clone "$clone" "$here/log_std_decay.patch" 1
 use_clone "$clone"
-for v in $SPEEDS; do
-  if [ -f ".checkpoints/teacher_${v}ms/state.json" ] || [ -d "$here/checkpoints/teacher_${v}ms" ] \
-      || [ -d "$here/teachers/teacher_${v}ms" ]; then continue; fi
-  at73=$(mktemp -d)
-  committed_checkpoint 91da18a "reports/exploration/fixed_std/retraining/checkpoints/teacher_${v}ms" "$at73"
-  python "$here/hand_over.py" "$v" "$at73"
-  rm -rf "$at73"
-done
+hand_over_73M "$here" "$here/hand_over.py"
 teachers_from_probes "$here" none
 students "$here"
