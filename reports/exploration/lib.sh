@@ -18,7 +18,8 @@
 #                                       record and curve, into the folder OUT
 #     teachers_from_probes HERE PROBES  the teachers not yet in HERE/teachers/, side by side, from the
 #                                       clone's checkpoints, else HERE/checkpoints/, else the probes'
-#                                       PROBES_<v>ms/; each scored, then copied into HERE/teachers/
+#                                       PROBES_<v>ms/ (PROBES `scratch`: from the first decision);
+#                                       each scored, then copied into HERE/teachers/
 #     students HERE                     DAgger from HERE/teachers/ side by side for each speed not
 #                                       scored yet, then scored
 #     save_checkpoints CLONE HERE       the clone's resumable teacher checkpoints into HERE/checkpoints/
@@ -112,7 +113,7 @@ teachers_from_probes() {
     if [ -d "$here/checkpoints/teacher_${v}ms" ]; then
       mkdir -p ".checkpoints/teacher_${v}ms"
       cp "$here/checkpoints/teacher_${v}ms"/* ".checkpoints/teacher_${v}ms/"
-    else
+    elif [ "$probes" != scratch ]; then
       python "$main/reports/exploration/ppo_epochs/adopt_probe_checkpoint.py" "$v" "${probes}_${v}ms"
     fi
   done
