@@ -2,10 +2,13 @@
 # budget, and train their students, in a clone of main with a patch applied. Source it with `main`
 # holding main's checkout; HERE below is the calling experiment's folder, which gets scores/,
 # teachers/ and (by save_checkpoints) checkpoints/. SPEEDS (default "3 5 7") picks the speeds the
-# steps below train, THREADS (default 1) the torch threads of a new clone.
+# steps below train, THREADS (default 1) the torch threads of a new clone, SEED (default: main's)
+# its top-level seed.
 #
-#     make_clone CLONE PATCH [THREADS]  clone main into CLONE unless it exists, apply PATCH (none if
-#                                       empty), set params.yaml's threads (default 1)
+#     make_clone CLONE PATCH [THREADS [SEED]]
+#                                       clone main into CLONE unless it exists, apply PATCH (none if
+#                                       empty), set params.yaml's threads (default 1) and, if given,
+#                                       its top-level seed (main's 0): another draw of the same run
 #     committed_checkpoint COMMIT DIR DEST
 #                                       the resumable teacher checkpoint committed in main's DIR at
 #                                       COMMIT, written into the folder DEST
@@ -27,8 +30,9 @@
 #                                       73 M decisions (commit 91da18a) through `python HAND_OVER V DIR`
 #                                       into the clone's .checkpoints/
 #     continue_probes HERE PATCH PROBES CLONE [save]
-#                                       all of it: make_clone CLONE PATCH, teachers_from_probes, then
-#                                       students; with `save`, save_checkpoints only
+#                                       all of it: make_clone CLONE PATCH THREADS SEED,
+#                                       teachers_from_probes, then students; with `save`,
+#                                       save_checkpoints only
 #     adopt HERE CLONE KEEP "STAGE..." APPLY...
 #                                       into main, once a rule is met: keep the shipped scores and
 #                                       curves in HERE/KEEP/, `git apply APPLY...` (a patch and its
@@ -38,11 +42,12 @@
 #                                       teacher and dagger stages and of STAGE..., then `dvc repro`
 
 make_clone() {
-  local clone=$1 patch=$2 threads=${3:-1}
+  local clone=$1 patch=$2 threads=${3:-1} seed=${4:-}
   if [ ! -d "$clone" ]; then
     git clone -q "$main" "$clone"
     [ -z "$patch" ] || git -C "$clone" apply "$patch"
     sed -i "s/^threads: 2 /threads: $threads /" "$clone/params.yaml"
+    [ -z "$seed" ] || sed -i "s/^seed: 0$/seed: $seed/" "$clone/params.yaml"
   fi
 }
 
@@ -164,7 +169,7 @@ continue_probes() {
     save_checkpoints "$clone" "$here"
     return
   fi
-  make_clone "$clone" "$patch" "${THREADS:-1}"
+  make_clone "$clone" "$patch" "${THREADS:-1}" "${SEED:-}"
   use_clone "$clone"
   teachers_from_probes "$here" "$probes"
   students "$here"
