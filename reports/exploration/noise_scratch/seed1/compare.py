@@ -47,31 +47,30 @@ def imitable(path: Path) -> tuple[list[float], list[float]] | None:
     return None
 
 
+def side_by_side(policy: str, label: str) -> tuple[dict, float, float]:
+    """Print both -1.0 draws of ``policy`` and main's three; return the -1.0 draws and both averages."""
+    ours = {"seed 0 (../)": entropy["ours"](HERE.parent, policy, 5),
+            "seed 1 (here)": entropy["ours"](HERE, policy, 5)}
+    base = mains(policy)
+    print(f"{policy}s")
+    for name, run in ours.items():
+        print(line(f"{label}, {name}", run))
+    for name, run in base.items():
+        print(line(f"main's recipe, {name}", run))
+    return ours, average(ours.values()), average(base.values())
+
+
 def main() -> None:
     print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
     if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
         print("teacher: not scored yet")
         return
-    teachers = {"seed 0 (../)": entropy["ours"](HERE.parent, "teacher", 5),
-                "seed 1 (here)": entropy["ours"](HERE, "teacher", 5)}
-    base = mains("teacher")
-    print("teachers")
-    for name, run in {**{f"held at -1.0, {k}": v for k, v in teachers.items()},
-                      **{f"main's recipe, {k}": v for k, v in base.items()}}.items():
-        print(line(name, run))
-    ours_t, base_t = average(teachers.values()), average(base.values())
+    teachers, ours_t, base_t = side_by_side("teacher", "held at -1.0")
     print(f"condition 1: the -1.0 teachers average {ours_t:.2f} % against main's {base_t:.2f} %; "
           f"at least {base_t + TEACHER_BOUND:.2f} asked: {verdict(ours_t >= base_t + TEACHER_BOUND)}")
 
     if (HERE / "scores" / "student_5ms_seed1002.json").exists():
-        students = {"seed 0 (../)": entropy["ours"](HERE.parent, "student", 5),
-                    "seed 1 (here)": entropy["ours"](HERE, "student", 5)}
-        base = mains("student")
-        print("students")
-        for name, run in {**{f"from the -1.0 teacher, {k}": v for k, v in students.items()},
-                          **{f"main's recipe, {k}": v for k, v in base.items()}}.items():
-            print(line(name, run))
-        ours_s, base_s = average(students.values()), average(base.values())
+        _, ours_s, base_s = side_by_side("student", "from the -1.0 teacher")
         ok = ours_s >= base_s + STUDENT_BOUND and ours_t >= base_t
         print(f"condition 2: the students average {ours_s:.2f} % against main's {base_s:.2f} % "
               f"(at least {base_s + STUDENT_BOUND:.2f} asked) and the teachers {ours_t:.2f} % "
