@@ -1,0 +1,108 @@
+"""Helpers the later draws' compare.py share (``seed1/``, ``seed2/``): the draws of the 5 m/s
+teacher held at log_std -1.0 from the first decision, and their students, side by side with main's
+recipe's three 5 m/s draws over the same 300 forests (evaluation forests, seeds 1001 and 1002),
+and the probes of each rule's time-out and imitability conditions."""
+
+import re
+import runpy
+from pathlib import Path
+
+HERE = Path(__file__).parent
+# Loaded by path: several exploration folders hold a compare.py.
+first = runpy.run_path(str(HERE / "compare.py"), run_name="first")
+entropy, curves, line = first["entropy"], first["curves"], first["line"]
+MAX_TIME_OUTS = 15    # of a teacher's 1,500 drones
+MAX_EDGE, MAX_CHANGE = 10.0, 0.5  # % at the +-1 edge per axis, mean change per decision
+
+
+def folders(last: int) -> dict[str, Path]:
+    """The -1.0 draws with seeds 0 .. ``last``, by label."""
+    return {"seed 0 (noise_scratch/)": HERE,
+            **{f"seed {s} (seed{s}/)": HERE / f"seed{s}" for s in range(1, last + 1)}}
+
+
+def mains(policy: str) -> dict:
+    """Main's recipe's three 5 m/s draws of ``policy``, each over the 300 forests."""
+    return {"shipped": entropy["shipped"](policy, 5),
+            **{d: first["draw"](d, policy) for d in first["DRAWS"]}}
+
+
+def average(runs) -> float:
+    runs = list(runs)
+    return sum(run["success"] for run in runs) / len(runs)
+
+
+def verdict(ok: bool) -> str:
+    return "met" if ok else "NOT met"
+
+
+def scored(folder: Path, policy: str) -> bool:
+    return (folder / "scores" / f"{policy}_5ms_seed1002.json").exists()
+
+
+def side_by_side(policy: str, label: str, draws: dict[str, Path]) -> tuple[dict, float, float]:
+    """Print the -1.0 ``draws`` of ``policy`` and main's three; return the -1.0 runs and both averages."""
+    ours = {name: entropy["ours"](folder, policy, 5) for name, folder in draws.items()}
+    base = mains(policy)
+    print(f"{policy}s")
+    for name, run in ours.items():
+        print(line(f"{label}, {name}", run))
+    for name, run in base.items():
+        print(line(f"main's recipe, {name}", run))
+    return ours, average(ours.values()), average(base.values())
+
+
+def imitable(folder: Path) -> tuple[list[float], list[float]] | None:
+    """The share of commands at the edge [%] and mean change per decision, per axis, of the teacher
+    in ``folder``, from the teacher_actions.txt kept there."""
+    path = folder / "teacher_actions.txt"
+    if not path.exists():
+        return None
+    policy = str((folder / "teachers" / "teacher_5ms").relative_to(HERE.parents[2]))
+    for text in path.read_text().splitlines():
+        if text.startswith(policy + " "):
+            numbers = [re.search(pattern + r"\s*\[([^\]]*)\]", text).group(1).split()
+                       for pattern in (r"x/y/z", r"mean \|a_t - a_t-1\|")]
+            return [float(x) for x in numbers[0]], [float(x) for x in numbers[1]]
+    return None
+
+
+def probes(folder: Path, teacher: dict, numbers: tuple[int, int]) -> None:
+    """Print the time-out and imitability conditions (numbered ``numbers``) for the teacher in ``folder``."""
+    time_outs = teacher["failures"]["time_out"]
+    print(f"condition {numbers[0]}: {time_outs} time-outs, at most {MAX_TIME_OUTS} asked: "
+          f"{verdict(time_outs <= MAX_TIME_OUTS)}")
+    actions = imitable(folder)
+    if actions is None:
+        print(f"condition {numbers[1]}: teacher_actions.txt not written yet")
+        return
+    edge, change = actions
+    ok = max(edge) <= MAX_EDGE and max(change) <= MAX_CHANGE
+    print(f"condition {numbers[1]}: at the edge x/y/z {edge} % (at most {MAX_EDGE} asked), mean change "
+          f"{change} (at most {MAX_CHANGE} asked): {verdict(ok)}")
+
+
+def curve_table(draws: dict[str, Path]) -> None:
+    """Print training success per 4 M decisions of the ``draws`` and of the shipped teacher."""
+    print("\n# training success [%] per 4 M decisions (each run with its own noise)")
+    binned, read_curve = curves["binned"], curves["read_curve"]
+    runs = [binned(read_curve(folder / "scores" / "curve_teacher_5ms.csv")) for folder in draws.values()]
+    shipped = binned(curves["shipped_curve"](5))
+    print("  decisions  " + "  ".join(name.split(" (")[0] for name in draws) + "  shipped")
+    for b in runs[-1].index:
+        print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  " + "  ".join(f"{100 * run[b]:6.1f}" for run in runs)
+              + f"  {100 * shipped[b]:7.1f}")
+
+
+def teachers_against_mains(last: int, bound: float) -> tuple[dict, dict, float, float]:
+    """Print the teachers of the draws with seeds 0 .. ``last`` beside main's three and the
+    condition that they average ``bound`` points above main's; return the draws' folders, their
+    teachers and both averages. Exits while the last draw's teacher is not scored."""
+    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
+    draws = folders(last)
+    if not scored(list(draws.values())[-1], "teacher"):
+        raise SystemExit("teacher: not scored yet")
+    teachers, ours, base = side_by_side("teacher", "held at -1.0", draws)
+    print(f"condition 1: the -1.0 teachers average {ours:.2f} % against main's {base:.2f} %; "
+          f"at least {base + bound:.2f} asked: {verdict(ours >= base + bound)}")
+    return draws, teachers, ours, base
