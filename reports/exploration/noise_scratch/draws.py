@@ -3,6 +3,7 @@ teacher held at log_std -1.0 from the first decision, and their students, side b
 recipe's three 5 m/s draws over the same 300 forests (evaluation forests, seeds 1001 and 1002),
 and the probes of each rule's time-out and imitability conditions."""
 
+import functools
 import re
 import runpy
 from pathlib import Path
@@ -11,7 +12,7 @@ HERE = Path(__file__).parent
 # Loaded by path: several exploration folders hold a compare.py.
 first = runpy.run_path(str(HERE / "compare.py"), run_name="first")
 entropy, curves, line = first["entropy"], first["curves"], first["line"]
-MAX_TIME_OUTS = 15    # of a teacher's 1,500 drones
+MAX_TIME_OUTS = first["MAX_TIME_OUTS"]  # of a teacher's 1,500 drones, as in the first draw's rule
 MAX_EDGE, MAX_CHANGE = 10.0, 0.5  # % at the +-1 edge per axis, mean change per decision
 
 
@@ -21,6 +22,7 @@ def folders(last: int) -> dict[str, Path]:
             **{f"seed {s} (seed{s}/)": HERE / f"seed{s}" for s in range(1, last + 1)}}
 
 
+@functools.cache  # side_by_side and seed2/compare.py's condition 2 both read them
 def mains(policy: str) -> dict:
     """Main's recipe's three 5 m/s draws of ``policy``, each over the 300 forests."""
     return {"shipped": entropy["shipped"](policy, 5),
