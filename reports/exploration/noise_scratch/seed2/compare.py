@@ -20,11 +20,13 @@ def main() -> None:
     folders, teachers, _, _ = draws["teachers_against_mains"](2, TEACHER_BOUND)
     this = list(folders)[-1]
 
+    print(f"  (information: {draws['welch'](teachers.values(), draws['mains']('teacher').values())})")
     best = max(run["success"] for run in draws["mains"]("teacher").values())
     teacher_ok = teachers[this]["success"] >= best
     if draws["scored"](HERE, "student"):
         students, _, base_s = draws["side_by_side"]("student", "from the -1.0 teacher", folders)
         student = students[this]["success"]
+        print(f"  (information: {draws['welch'](students.values(), draws['mains']('student').values())})")
         print(f"condition 2: this teacher {teachers[this]['success']:.2f} % (at least main's best "
               f"{best:.2f} asked) and its student {student:.2f} % (at least main's average "
               f"{base_s:.2f} asked): {verdict(teacher_ok and student >= base_s)}")
