@@ -6,6 +6,7 @@ and the probes of each rule's time-out and imitability conditions."""
 import functools
 import re
 import runpy
+import statistics
 from pathlib import Path
 
 HERE = Path(__file__).parent
@@ -38,11 +39,11 @@ def welch(ours, base) -> str:
     """The difference of the two sets of draws' mean success and its Welch t (information, not a
     condition of any rule)."""
     ours, base = [run["success"] for run in ours], [run["success"] for run in base]
-    mean = [sum(x) / len(x) for x in (ours, base)]
-    var = [sum((v - m) ** 2 for v in x) / (len(x) - 1) for x, m in zip((ours, base), mean)]
-    se = (var[0] / len(ours) + var[1] / len(base)) ** 0.5
-    return (f"difference {mean[0] - mean[1]:+.2f} points, standard deviations {var[0] ** 0.5:.2f} "
-            f"against {var[1] ** 0.5:.2f}, Welch t {(mean[0] - mean[1]) / se:.2f}")
+    difference = statistics.mean(ours) - statistics.mean(base)
+    spread = [statistics.stdev(x) for x in (ours, base)]
+    se = (spread[0] ** 2 / len(ours) + spread[1] ** 2 / len(base)) ** 0.5
+    return (f"difference {difference:+.2f} points, standard deviations {spread[0]:.2f} "
+            f"against {spread[1]:.2f}, Welch t {difference / se:.2f}")
 
 
 def verdict(ok: bool) -> str:

@@ -20,8 +20,9 @@ def main() -> None:
     folders, teachers, _, _ = draws["teachers_against_mains"](2, TEACHER_BOUND)
     this = list(folders)[-1]
 
-    print(f"  (information: {draws['welch'](teachers.values(), draws['mains']('teacher').values())})")
-    best = max(run["success"] for run in draws["mains"]("teacher").values())
+    main_teachers = draws["mains"]("teacher").values()
+    print(f"  (information: {draws['welch'](teachers.values(), main_teachers)})")
+    best = max(run["success"] for run in main_teachers)
     teacher_ok = teachers[this]["success"] >= best
     if draws["scored"](HERE, "student"):
         students, _, base_s = draws["side_by_side"]("student", "from the -1.0 teacher", folders)
