@@ -97,7 +97,8 @@ def probes(folder: Path, teacher: dict, numbers: tuple[int, int]) -> None:
 
 
 def curve_table(draws: dict[str, Path]) -> None:
-    """Print training success per 4 M decisions of the ``draws`` and of the shipped teacher."""
+    """Print training success per 4 M decisions of the ``draws`` and of the shipped teacher (nan past
+    its 100 M)."""
     print("\n# training success [%] per 4 M decisions (each run with its own noise)")
     binned, read_curve = curves["binned"], curves["read_curve"]
     runs = [binned(read_curve(folder / "scores" / "curve_teacher_5ms.csv")) for folder in draws.values()]
@@ -105,7 +106,7 @@ def curve_table(draws: dict[str, Path]) -> None:
     print("  decisions  " + "  ".join(name.split(" (")[0] for name in draws) + "  shipped")
     for b in runs[-1].index:
         print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  " + "  ".join(f"{100 * run[b]:6.1f}" for run in runs)
-              + f"  {100 * shipped[b]:7.1f}")
+              + f"  {100 * shipped.get(b, float('nan')):7.1f}")
 
 
 def teachers_against_mains(last: int, bound: float) -> tuple[dict, dict, float, float]:

@@ -13,7 +13,7 @@ from pathlib import Path
 HERE = Path(__file__).parent
 # Loaded by path: several exploration folders hold a compare.py.
 draws = runpy.run_path(str(HERE.parent / "noise_scratch" / "draws.py"), run_name="draws")
-entropy, curves, line = draws["entropy"], draws["curves"], draws["line"]
+entropy, line = draws["entropy"], draws["line"]
 PAPER = 96.0  # the paper's 5 m/s teacher, Table II
 MARGIN = 2.0  # points, the margin of every rule so far
 
@@ -30,17 +30,6 @@ def reading(teacher: dict, on_eval_forests: float, base: list[dict]) -> str:
     if teacher["success"] >= average + MARGIN:
         return "2, the budget is part of the gap"
     return "3, the budget is not what is missing"
-
-
-def curve_table() -> None:
-    """Print training success per 4 M decisions, this run's and the shipped teacher's (100 M)."""
-    print("\n# training success [%] per 4 M decisions (the shipped teacher stops at 100 M)")
-    mine = curves["binned"](curves["read_curve"](HERE / "scores" / "curve_teacher_5ms.csv"))
-    shipped = curves["binned"](curves["shipped_curve"](5))
-    print("  decisions  250 M  shipped")
-    for b in mine.index:
-        theirs = f"{100 * shipped[b]:7.1f}" if b in shipped.index else ""
-        print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  {100 * mine[b]:5.1f}  {theirs}")
 
 
 def main() -> None:
@@ -65,7 +54,7 @@ def main() -> None:
             print(line(f"main's recipe, {name}", run))
     else:
         print("student: not scored yet")
-    curve_table()
+    draws["curve_table"]({"250 M": HERE})
 
 
 if __name__ == "__main__":
