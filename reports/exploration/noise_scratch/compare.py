@@ -23,9 +23,9 @@ MAX_TIME_OUTS = 15  # condition 2: of 1,500 drones
 STUDENT_MARGIN = -2.0  # condition 4: points against the shipped student
 
 
-def draw(folder: str, policy: str) -> dict:
-    """One of main's 5 m/s chains, scored over the same 300 forests (its fresh/ folder)."""
-    return entropy["pooled"]([HARDWARE / folder / "fresh" / f"{policy}_5ms{s}.json"
+def draw(folder: str, policy: str, v: int = 5) -> dict:
+    """One of main's chains at ``v`` m/s, scored over the same 300 forests (its fresh/ folder)."""
+    return entropy["pooled"]([HARDWARE / folder / "fresh" / f"{policy}_{v}ms{s}.json"
                               for s in ("", "_seed1001", "_seed1002")])
 
 

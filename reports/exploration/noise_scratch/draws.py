@@ -1,7 +1,7 @@
-"""Helpers the later draws' compare.py share (``seed1/``, ``seed2/``): the draws of the 5 m/s
-teacher held at log_std -1.0 from the first decision, and their students, side by side with main's
-recipe's three 5 m/s draws over the same 300 forests (evaluation forests, seeds 1001 and 1002),
-and the probes of each rule's time-out and imitability conditions."""
+"""Helpers the later draws' compare.py share (``seed1/``, ``seed2/``, ``../paper_budget/``): the
+draws of the 5 m/s teacher held at log_std -1.0 from the first decision, and their students, side
+by side with main's recipe's draws over the same 300 forests (evaluation forests, seeds 1001 and
+1002; three at 5 m/s, two at 7), and the probes of each rule's time-out and imitability conditions."""
 
 import functools
 import re
@@ -23,11 +23,16 @@ def folders(last: int) -> dict[str, Path]:
             **{f"seed {s} (seed{s}/)": HERE / f"seed{s}" for s in range(1, last + 1)}}
 
 
+# main's recipe's chains besides the shipped policies, by speed (../hardware/)
+CHAINS = {5: first["DRAWS"], 7: ("chain_7ms_session48",)}
+
+
 @functools.cache  # side_by_side and seed2/compare.py's condition 2 both read them
-def mains(policy: str) -> dict:
-    """Main's recipe's three 5 m/s draws of ``policy``, each over the 300 forests."""
-    return {"shipped": entropy["shipped"](policy, 5),
-            **{d: first["draw"](d, policy) for d in first["DRAWS"]}}
+def mains(policy: str, v: int = 5) -> dict:
+    """Main's recipe's draws of ``policy`` at ``v`` m/s (three at 5, two at 7), each over the 300
+    forests."""
+    return {"shipped": entropy["shipped"](policy, v),
+            **{d: first["draw"](d, policy, v) for d in CHAINS[v]}}
 
 
 def average(runs) -> float:
@@ -50,8 +55,8 @@ def verdict(ok: bool) -> str:
     return "met" if ok else "NOT met"
 
 
-def scored(folder: Path, policy: str) -> bool:
-    return (folder / "scores" / f"{policy}_5ms_seed1002.json").exists()
+def scored(folder: Path, policy: str, v: int = 5) -> bool:
+    return (folder / "scores" / f"{policy}_{v}ms_seed1002.json").exists()
 
 
 def side_by_side(policy: str, label: str, draws: dict[str, Path]) -> tuple[dict, float, float]:
@@ -66,13 +71,13 @@ def side_by_side(policy: str, label: str, draws: dict[str, Path]) -> tuple[dict,
     return ours, average(ours.values()), average(base.values())
 
 
-def imitable(folder: Path) -> tuple[list[float], list[float]] | None:
-    """The share of commands at the edge [%] and mean change per decision, per axis, of the teacher
-    in ``folder``, from the teacher_actions.txt kept there."""
+def imitable(folder: Path, v: int = 5) -> tuple[list[float], list[float]] | None:
+    """The share of commands at the edge [%] and mean change per decision, per axis, of the ``v`` m/s
+    teacher in ``folder``, from the teacher_actions.txt kept there."""
     path = folder / "teacher_actions.txt"
     if not path.exists():
         return None
-    policy = str((folder / "teachers" / "teacher_5ms").relative_to(HERE.parents[2]))
+    policy = str((folder / "teachers" / f"teacher_{v}ms").relative_to(HERE.parents[2]))
     for text in path.read_text().splitlines():
         if text.startswith(policy + " "):
             numbers = [re.search(pattern + r"\s*\[([^\]]*)\]", text).group(1).split()
@@ -81,14 +86,15 @@ def imitable(folder: Path) -> tuple[list[float], list[float]] | None:
     return None
 
 
-def probes(folder: Path, teacher: dict, numbers: tuple[int, int]) -> None:
-    """Print the time-out and imitability conditions (numbered ``numbers``) for the teacher in ``folder``."""
+def probes(folder: Path, teacher: dict, numbers: tuple[int, int], v: int = 5) -> None:
+    """Print the time-out and imitability conditions (numbered ``numbers``) for the ``v`` m/s teacher
+    in ``folder``."""
     time_outs = teacher["failures"]["time_out"]
     print(f"condition {numbers[0]}: {time_outs} time-outs, at most {MAX_TIME_OUTS} asked: "
           f"{verdict(time_outs <= MAX_TIME_OUTS)}")
-    actions = imitable(folder)
+    actions = imitable(folder, v)
     if actions is None:
-        print(f"condition {numbers[1]}: teacher_actions.txt not written yet")
+        print(f"condition {numbers[1]}: teacher_actions.txt has no line for teacher_{v}ms yet")
         return
     edge, change = actions
     ok = max(edge) <= MAX_EDGE and max(change) <= MAX_CHANGE
@@ -96,13 +102,13 @@ def probes(folder: Path, teacher: dict, numbers: tuple[int, int]) -> None:
           f"{change} (at most {MAX_CHANGE} asked): {verdict(ok)}")
 
 
-def curve_table(draws: dict[str, Path]) -> None:
-    """Print training success per 4 M decisions of the ``draws`` and of the shipped teacher (nan past
-    its 100 M)."""
+def curve_table(draws: dict[str, Path], v: int = 5) -> None:
+    """Print training success per 4 M decisions of the ``draws`` at ``v`` m/s and of the shipped
+    teacher (nan past its 100 M)."""
     print("\n# training success [%] per 4 M decisions (each run with its own noise)")
     binned, read_curve = curves["binned"], curves["read_curve"]
-    runs = [binned(read_curve(folder / "scores" / "curve_teacher_5ms.csv")) for folder in draws.values()]
-    shipped = binned(curves["shipped_curve"](5))
+    runs = [binned(read_curve(folder / "scores" / f"curve_teacher_{v}ms.csv")) for folder in draws.values()]
+    shipped = binned(curves["shipped_curve"](v))
     print("  decisions  " + "  ".join(name.split(" (")[0] for name in draws) + "  shipped")
     for b in runs[-1].index:
         print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  " + "  ".join(f"{100 * run[b]:6.1f}" for run in runs)
