@@ -1,7 +1,7 @@
 """Helpers the later draws' compare.py share (``seed1/``, ``seed2/``, ``../paper_budget/``): the
 draws of the 5 m/s teacher held at log_std -1.0 from the first decision, and their students, side
 by side with main's recipe's draws over the same 300 forests (evaluation forests, seeds 1001 and
-1002; three at 5 m/s, two at 7), and the probes of each rule's time-out and imitability conditions."""
+1002; three at 5 m/s, two at 3 and 7), and the probes of each rule's time-out and imitability conditions."""
 
 import functools
 import re
@@ -24,12 +24,12 @@ def folders(last: int) -> dict[str, Path]:
 
 
 # main's recipe's chains besides the shipped policies, by speed (../hardware/)
-CHAINS = {5: first["DRAWS"], 7: ("chain_7ms_session48",)}
+CHAINS = {3: ("chain_3ms_session49",), 5: first["DRAWS"], 7: ("chain_7ms_session48",)}
 
 
 @functools.cache  # side_by_side and seed2/compare.py's condition 2 both read them
 def mains(policy: str, v: int = 5) -> dict:
-    """Main's recipe's draws of ``policy`` at ``v`` m/s (three at 5, two at 7), each over the 300
+    """Main's recipe's draws of ``policy`` at ``v`` m/s (three at 5, two at 3 and 7), each over the 300
     forests."""
     return {"shipped": entropy["shipped"](policy, v),
             **{d: first["draw"](d, policy, v) for d in CHAINS[v]}}

@@ -1,4 +1,4 @@
-"""The teachers of main's recipe trained for 250 M decisions (5 m/s, then 7 m/s), and their
+"""The teachers of main's recipe trained for 250 M decisions (5 m/s, then 7, then 3), and their
 students, against main's recipe's 100 M draws at the same speed over the same 300 forests
 (evaluation forests, seeds 1001 and 1002): the readings set in README.md before each was scored,
 the time-outs and imitability recorded beside them (``../activation/teacher_actions.py``'s output,
@@ -14,7 +14,8 @@ HERE = Path(__file__).parent
 # Loaded by path: several exploration folders hold a compare.py.
 draws = runpy.run_path(str(HERE.parent / "noise_scratch" / "draws.py"), run_name="draws")
 entropy, line = draws["entropy"], draws["line"]
-PAPER = {5: (96.0, 4.67), 7: (94.6, 5.49)}  # the paper's teachers, Table II: success [%], mean v_x
+# the paper's teachers, Table II: success [%], mean v_x
+PAPER = {5: (96.0, 4.67), 7: (94.6, 5.49), 3: (98.4, 2.80)}
 MARGIN = 2.0  # points, the margin of every rule so far
 
 
