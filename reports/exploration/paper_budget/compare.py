@@ -10,12 +10,15 @@ kept in teacher_actions.txt), and training success per 4 M decisions against the
 import runpy
 from pathlib import Path
 
+from replicate.evaluation.table2 import PAPER as TABLE_II, VX_TOLERANCE
+
 HERE = Path(__file__).parent
 # Loaded by path: several exploration folders hold a compare.py.
 draws = runpy.run_path(str(HERE.parent / "noise_scratch" / "draws.py"), run_name="draws")
 entropy, line = draws["entropy"], draws["line"]
-# the paper's teachers, Table II: success [%], mean v_x
-PAPER = {5: (96.0, 4.67), 7: (94.6, 5.49), 3: (98.4, 2.80)}
+# the paper's teachers (Table II): success [%], mean v_x, in the order the runs were made
+_ROWS = {v: TABLE_II[float(v), "teacher"] for v in (5, 7, 3)}
+PAPER = {v: (row[2], row[0]) for v, row in _ROWS.items()}
 MARGIN = 2.0  # points, the margin of every rule so far
 
 
@@ -50,7 +53,7 @@ def report(v: int) -> None:
     print(f"reading: {reading(teacher, on_eval_forests, list(base.values()), v)}")
     print("time-outs and imitability, recorded beside it:")
     draws["probes"](HERE, teacher, (4, 5), v)
-    low, high = 0.9 * PAPER[v][1], 1.1 * PAPER[v][1]
+    low, high = (1 - VX_TOLERANCE) * PAPER[v][1], (1 + VX_TOLERANCE) * PAPER[v][1]
     print(f"mean v_x on the evaluation forests {teacher['mean_vx']:.2f} m/s, the paper's "
           f"{PAPER[v][1]:.2f} (within 10 %: {low:.2f}-{high:.2f})")
 
