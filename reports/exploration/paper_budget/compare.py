@@ -55,7 +55,7 @@ def report(v: int) -> None:
     draws["probes"](HERE, teacher, (4, 5), v)
     low, high = (1 - VX_TOLERANCE) * PAPER[v][1], (1 + VX_TOLERANCE) * PAPER[v][1]
     print(f"mean v_x on the evaluation forests {teacher['mean_vx']:.2f} m/s, the paper's "
-          f"{PAPER[v][1]:.2f} (within 10 %: {low:.2f}-{high:.2f})")
+          f"{PAPER[v][1]:.2f} (within {100 * VX_TOLERANCE:.0f} %: {low:.2f}-{high:.2f})")
 
     if draws["scored"](HERE, "student", v):
         print("students (for information)")
