@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Main's teacher recipe with PPO's minibatches flying half their samples mirrored y -> -y
-# (mirror_share.patch: teacher.mirror_share 0.5), trained to 100 M in a clone of main with THREADS
+# (third_try/mirror_share.patch: teacher.mirror_share 0.5), trained to 100 M in a clone of main with THREADS
 # (default 2) torch threads, SPEEDS (default 5) side by side; each teacher scored (evaluation
 # forests, seeds 1001 and 1002) into scores/ and copied into teachers/, then its student (DAgger from
 # it and the shipped pre-trained student), scored the same way. Run again with the same clone to
@@ -12,4 +12,4 @@ main=$(cd "$(dirname "$0")/../../.." && pwd)
 here=$main/reports/exploration/mirror
 source "$main/reports/exploration/lib.sh"
 export SPEEDS=${SPEEDS:-5}
-THREADS=${THREADS:-2} continue_probes "$here" "$here/mirror_share.patch" scratch "$1" "${2:-}"
+THREADS=${THREADS:-2} continue_probes "$here" "$here/third_try/mirror_share.patch" scratch "$1" "${2:-}"
