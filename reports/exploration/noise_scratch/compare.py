@@ -35,17 +35,20 @@ def line(name: str, run: dict) -> str:
             f"failures cylinder / drone / map / time-out {failures}")
 
 
-def main() -> None:
-    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
-        print("teacher: not scored yet")
-        return
-    teacher = entropy["ours"](HERE, "teacher", 5)
+def teacher_conditions(here: Path, name: str) -> dict:
+    """Print the teacher scored in ``here``/scores against main's three draws, and conditions 1
+    and 2 (this file's rule; other probes number theirs the same).
+
+    :param here: the probe's folder
+    :param name: the teacher's name in the printout
+    :return: the teacher's pooled score
+    """
+    teacher = entropy["ours"](here, "teacher", 5)
     draws = {"shipped": entropy["shipped"]("teacher", 5), **{d: draw(d, "teacher") for d in DRAWS}}
     print("teacher")
-    print(line("held at -1.0 from the start", teacher))
-    for name, run in draws.items():
-        print(line(f"main's recipe, {name}", run))
+    print(line(name, teacher))
+    for draw_name, run in draws.items():
+        print(line(f"main's recipe, {draw_name}", run))
     average = sum(run["success"] for run in draws.values()) / len(draws)
     bound = average + MARGIN
     print(f"condition 1: {teacher['success']:.2f} % against the draws' average {average:.2f} %; "
@@ -53,24 +56,50 @@ def main() -> None:
     time_outs = teacher["failures"]["time_out"]
     print(f"condition 2: {time_outs} time-outs, at most {MAX_TIME_OUTS} asked: "
           f"{'met' if time_outs <= MAX_TIME_OUTS else 'NOT met'}")
+    return teacher
 
-    if (HERE / "scores" / "student_5ms_seed1002.json").exists():
-        student, shipped = entropy["ours"](HERE, "student", 5), entropy["shipped"]("student", 5)
-        print("student")
-        print(line("from the -1.0 teacher", student))
-        print(line("shipped", shipped))
-        bound = shipped["success"] + STUDENT_MARGIN
-        print(f"condition 4: at least {bound:.2f} asked: {'met' if student['success'] >= bound else 'NOT met'}")
-    else:
+
+def student_condition(here: Path, name: str, condition: int) -> None:
+    """Print the student scored in ``here``/scores, if any, against the shipped one.
+
+    :param here: the probe's folder
+    :param name: the student's name in the printout
+    :param condition: the condition's number in the probe's rule
+    """
+    if not (here / "scores" / "student_5ms_seed1002.json").exists():
         print("student: not scored yet")
+        return
+    student, shipped = entropy["ours"](here, "student", 5), entropy["shipped"]("student", 5)
+    print("student")
+    print(line(name, student))
+    print(line("shipped", shipped))
+    bound = shipped["success"] + STUDENT_MARGIN
+    print(f"condition {condition}: at least {bound:.2f} asked: "
+          f"{'met' if student['success'] >= bound else 'NOT met'}")
 
-    print("\n# training success [%] per 4 M decisions (each run with its own noise)")
-    mine = curves["binned"](curves["read_curve"](HERE / "scores" / "curve_teacher_5ms.csv"))
+
+def curve_table(here: Path, name: str) -> None:
+    """Print training success per 4 M decisions of the teacher in ``here``/scores and the shipped one.
+
+    :param here: the probe's folder
+    :param name: the column's heading
+    """
+    mine = curves["binned"](curves["read_curve"](here / "scores" / "curve_teacher_5ms.csv"))
     shipped = curves["binned"](curves["shipped_curve"](5))
-    print("  decisions  held at -1.0  shipped")
+    print(f"  decisions  {name}  shipped")
     for b in mine.index:
-        print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  {100 * mine[b]:12.1f}  {100 * shipped[b]:7.1f}")
+        print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  {100 * mine[b]:{len(name)}.1f}  {100 * shipped[b]:7.1f}")
 
+
+def main() -> None:
+    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
+    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
+        print("teacher: not scored yet")
+        return
+    teacher_conditions(HERE, "held at -1.0 from the start")
+    student_condition(HERE, "from the -1.0 teacher", 4)
+    print("\n# training success [%] per 4 M decisions (each run with its own noise)")
+    curve_table(HERE, "held at -1.0")
 
 if __name__ == "__main__":
     main()
