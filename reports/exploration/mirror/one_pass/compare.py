@@ -1,0 +1,44 @@
+"""The 5 m/s one-pass mirror-equivariant teacher (100 M decisions), and its student, over 300
+forests (evaluation forests, seeds 1001 and 1002): conditions 1, 2, 4 and 5 of the rule in
+README.md, against main's recipe's three 5 m/s draws (the shipped teacher,
+../../hardware/chain_5ms_fixed_seed1/, ../../hardware/chain_5ms_session46/), and training success
+per 4 M decisions against the shipped teacher's. Condition 3 is ``../../activation/teacher_actions.py``'s
+output (teacher_actions.txt); condition 4 reads ``cost.py``'s output after training (cost_after.txt).
+
+    python reports/exploration/mirror/one_pass/compare.py     # from the repository root
+"""
+
+import re
+import runpy
+from pathlib import Path
+
+HERE = Path(__file__).parent
+# Loaded by path: several exploration folders hold a compare.py.
+scratch = runpy.run_path(str(HERE.parent.parent / "noise_scratch" / "compare.py"), run_name="scratch")
+MAX_COST_RATIO = 1.22  # condition 4: keeps main's 1.72 h chain on a Zen 3 within 2 h
+
+
+def cost_ratio(path: Path) -> float:
+    """Seconds per 1 M decisions of the equivariant recipe over main's, from cost.py's printout."""
+    seconds = dict(re.findall(r"thread\(s\), (.+?): .* = ([\d.]+) s per 1 M", path.read_text()))
+    return float(seconds["one-pass equivariant"]) / float(seconds["main's recipe"])
+
+
+def main() -> None:
+    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
+    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
+        print("teacher: not scored yet")
+        return
+    scratch["teacher_conditions"](HERE, "one-pass mirror-equivariant")
+    for name in ("cost_before.txt", "cost_after.txt"):
+        if (HERE / name).exists():
+            ratio = cost_ratio(HERE / name)
+            print(f"condition 4 ({name}): {ratio:.3f} times main's time per decision; at most "
+                  f"{MAX_COST_RATIO} asked: {'met' if ratio <= MAX_COST_RATIO else 'NOT met'}")
+    scratch["student_condition"](HERE, "from the one-pass teacher", 5)
+    print("\n# training success [%] per 4 M decisions")
+    scratch["curve_table"](HERE, "one pass")
+
+
+if __name__ == "__main__":
+    main()
