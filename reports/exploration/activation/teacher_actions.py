@@ -21,6 +21,19 @@ from replicate.world.swarm import SwarmWorld
 
 STEPS, N_ENVS = 250, 10  # DAgger's horizon; 10 swarms of 5 drones
 
+
+def unclipped_mean(teacher, obs: np.ndarray) -> np.ndarray:
+    """The actor's mean action before the clip (a plain MLP's, or ../mirror/one_pass/'s
+    equivariant network's, which also sees the mirrored observations)."""
+    x = torch.as_tensor(teacher.normalization(obs))
+    with torch.no_grad():
+        if isinstance(teacher.net, torch.nn.Sequential):
+            return teacher.net(x).numpy()
+        mirrored = torch.as_tensor(teacher.normalization(teacher.mirror(obs)))
+        n = x.shape[-1]
+        return teacher.net(x.reshape(-1, n), mirrored.reshape(-1, n)).reshape(x.shape[:-1] + (3,)).numpy()
+
+
 speed = float(sys.argv[1])
 forests = Forests.load("data/forests/train.npz")
 for path in sys.argv[2:]:
@@ -32,8 +45,7 @@ for path in sys.argv[2:]:
     for _ in range(STEPS):
         obs = world.teacher_observation()
         action = teacher.act(obs)
-        with torch.no_grad():
-            means.append(teacher.net(torch.as_tensor(teacher.normalization(obs))).numpy())
+        means.append(unclipped_mean(teacher, obs))
         if previous is not None:
             changes.append(np.abs(action - previous))
         actions.append(action)
