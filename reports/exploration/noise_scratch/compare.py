@@ -91,15 +91,35 @@ def curve_table(here: Path, name: str) -> None:
         print(f"  {b * 4:3d}-{b * 4 + 4:3d} M  {100 * mine[b]:{len(name)}.1f}  {100 * shipped[b]:7.1f}")
 
 
-def main() -> None:
-    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
+def report(here: Path, heading: str, teacher: str, student: str, column: str,
+           condition_4=None, curve_note: str = "") -> None:
+    """Print a 5 m/s probe's comparison: the teacher's conditions 1 and 2, ``condition_4`` if
+    given (then the student's is condition 5, else 4), the student's, and the training curve.
+
+    :param here: the probe's folder
+    :param heading: the first line
+    :param teacher: the teacher's name in the printout
+    :param student: the student's name in the printout
+    :param column: the curve table's heading
+    :param condition_4: prints the probe's own condition 4, if it has one
+    :param curve_note: appended to the curve table's title
+    """
+    print(heading)
+    if not (here / "scores" / "teacher_5ms_seed1002.json").exists():
         print("teacher: not scored yet")
         return
-    teacher_conditions(HERE, "held at -1.0 from the start")
-    student_condition(HERE, "from the -1.0 teacher", 4)
-    print("\n# training success [%] per 4 M decisions (each run with its own noise)")
-    curve_table(HERE, "held at -1.0")
+    teacher_conditions(here, teacher)
+    if condition_4 is not None:
+        condition_4()
+    student_condition(here, student, 4 if condition_4 is None else 5)
+    print(f"\n# training success [%] per 4 M decisions{curve_note}")
+    curve_table(here, column)
+
+
+def main() -> None:
+    report(HERE, "# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy",
+           "held at -1.0 from the start", "from the -1.0 teacher", "held at -1.0",
+           curve_note=" (each run with its own noise)")
 
 if __name__ == "__main__":
     main()

@@ -24,21 +24,17 @@ def cost_ratio(path: Path) -> float:
     return float(seconds["one-pass equivariant"]) / float(seconds["main's recipe"])
 
 
-def main() -> None:
-    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
-        print("teacher: not scored yet")
-        return
-    scratch["teacher_conditions"](HERE, "one-pass mirror-equivariant")
+def condition_4() -> None:
     for name in ("cost_before.txt", "cost_after.txt"):
         if (HERE / name).exists():
             ratio = cost_ratio(HERE / name)
             print(f"condition 4 ({name}): {ratio:.3f} times main's time per decision; at most "
                   f"{MAX_COST_RATIO} asked: {'met' if ratio <= MAX_COST_RATIO else 'NOT met'}")
-    scratch["student_condition"](HERE, "from the one-pass teacher", 5)
-    print("\n# training success [%] per 4 M decisions")
-    scratch["curve_table"](HERE, "one pass")
 
+
+def main() -> None:
+    scratch["report"](HERE, "# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy",
+                      "one-pass mirror-equivariant", "from the one-pass teacher", "one pass", condition_4)
 
 if __name__ == "__main__":
     main()

@@ -18,19 +18,17 @@ MAIN_SECONDS = 4666.0  # condition 4: main's recipe, 100 M decisions alone on 2 
 MAX_TIME_RATIO = 1.05
 
 
-def main() -> None:
-    print("# 5 m/s, 300 forests (1,500 drones) per policy; the symmetric teacher 75 M decisions, main's 100 M")
-    if not (HERE / "scores" / "teacher_5ms_seed1002.json").exists():
-        print("teacher: not scored yet")
-        return
-    scratch["teacher_conditions"](HERE, "mirror-equivariant, 75 M")
+def condition_4() -> None:
     seconds = json.loads((HERE / "scores" / "record_teacher_5ms.json").read_text())["wall_time_s"]
     ratio = seconds / MAIN_SECONDS
     print(f"condition 4: {seconds:,.0f} s for 75 M decisions, {ratio:.3f} times main's {MAIN_SECONDS:,.0f} s for 100 M; "
           f"at most {MAX_TIME_RATIO} asked: {'met' if ratio <= MAX_TIME_RATIO else 'NOT met'}")
-    scratch["student_condition"](HERE, "from the mirror-equivariant teacher", 5)
-    print("\n# training success [%] per 4 M decisions")
-    scratch["curve_table"](HERE, "symmetric")
+
+
+def main() -> None:
+    scratch["report"](HERE, "# 5 m/s, 300 forests (1,500 drones) per policy; the symmetric teacher 75 M decisions, main's 100 M",
+                      "mirror-equivariant, 75 M", "from the mirror-equivariant teacher", "symmetric", condition_4)
+
 
 if __name__ == "__main__":
     main()
