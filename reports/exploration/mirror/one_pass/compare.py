@@ -3,7 +3,7 @@ forests (evaluation forests, seeds 1001 and 1002): conditions 1, 2, 4 and 5 of t
 README.md, against main's recipe's three 5 m/s draws (the shipped teacher,
 ../../hardware/chain_5ms_fixed_seed1/, ../../hardware/chain_5ms_session46/), and training success
 per 4 M decisions against the shipped teacher's. Condition 3 is ``../../activation/teacher_actions.py``'s
-output (teacher_actions.txt); condition 4 reads ``cost.py``'s output after training (cost_after.txt).
+output (teacher_actions.txt); condition 4 reads ``../cost.py``'s output after training (cost_after.txt).
 
     python reports/exploration/mirror/one_pass/compare.py     # from the repository root
 """
@@ -19,7 +19,7 @@ MAX_COST_RATIO = 1.22  # condition 4: keeps main's 1.72 h chain on a Zen 3 withi
 
 
 def cost_ratio(path: Path) -> float:
-    """Seconds per 1 M decisions of the equivariant recipe over main's, from cost.py's printout."""
+    """Seconds per 1 M decisions of the equivariant recipe over main's, from ../cost.py's printout."""
     seconds = dict(re.findall(r"thread\(s\), (.+?): .* = ([\d.]+) s per 1 M", path.read_text()))
     return float(seconds["one-pass equivariant"]) / float(seconds["main's recipe"])
 
