@@ -18,17 +18,18 @@ scratch = runpy.run_path(str(HERE.parent.parent / "noise_scratch" / "compare.py"
 MAX_COST_RATIO = 1.22  # condition 4: keeps main's 1.72 h chain on a Zen 3 within 2 h
 
 
-def cost_ratio(path: Path) -> float:
-    """Seconds per 1 M decisions of the equivariant recipe over main's, from ../cost.py's printout."""
+def cost_ratio(path: Path, name: str) -> float:
+    """Seconds per 1 M decisions of the variant ``name`` over main's, from ../cost.py's printout."""
     seconds = dict(re.findall(r"thread\(s\), (.+?): .* = ([\d.]+) s per 1 M", path.read_text()))
-    return float(seconds["one-pass equivariant"]) / float(seconds["main's recipe"])
+    return float(seconds[name]) / float(seconds["main's recipe"])
 
 
-def condition_4() -> None:
-    for name in ("cost_before.txt", "cost_after.txt"):
-        if (HERE / name).exists():
-            ratio = cost_ratio(HERE / name)
-            print(f"condition 4 ({name}): {ratio:.3f} times main's time per decision; at most "
+def condition_4(here: Path = HERE, name: str = "one-pass equivariant") -> None:
+    """Print condition 4 for each of ``here``'s cost_before.txt and cost_after.txt that exists."""
+    for file in ("cost_before.txt", "cost_after.txt"):
+        if (here / file).exists():
+            ratio = cost_ratio(here / file, name)
+            print(f"condition 4 ({file}): {ratio:.3f} times main's time per decision; at most "
                   f"{MAX_COST_RATIO} asked: {'met' if ratio <= MAX_COST_RATIO else 'NOT met'}")
 
 
