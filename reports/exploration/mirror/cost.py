@@ -53,11 +53,11 @@ for name, fields in variants.items():
     model._setup_learn(run.total_timesteps)
     callback = CallbackList([])
     callback.init_callback(model)
-    models[name] = model, callback
+    models[name] = model, callback, run.n_steps * run.n_envs * config.n_drones
 
 times = {name: [0.0, 0.0] for name in models}
 for rollout in range(rollouts + 1):
-    for name, (model, callback) in models.items():
+    for name, (model, callback, _) in models.items():
         start = time.perf_counter()
         model.collect_rollouts(model.env, callback, model.rollout_buffer, model.n_steps)
         collected = time.perf_counter()
@@ -65,8 +65,8 @@ for rollout in range(rollouts + 1):
         if rollout > 0:  # the first one warms up torch and numba
             times[name][0] += collected - start
             times[name][1] += time.perf_counter() - collected
-decisions = run.n_steps * run.n_envs * config.n_drones
 for name, (collect, update) in times.items():
+    decisions = models[name][2]  # per variant: a variant may change n_steps or n_envs
     per_million = (collect + update) / rollouts / decisions * 1e6
     print(f"{threads} thread(s), {name}: collect {collect / rollouts:.2f} s + update "
           f"{update / rollouts:.2f} s per rollout of {decisions:,} decisions = {per_million:.1f} s per 1 M")
