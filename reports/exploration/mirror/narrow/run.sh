@@ -4,13 +4,14 @@
 # teacher.symmetric true, the critic [256, 256] as main's, 100 M decisions as main's), trained in a
 # clone of main with THREADS (default 2) torch threads, SPEEDS (default 5) side by side; each teacher
 # scored (evaluation forests, seeds 1001 and 1002) into scores/ and copied into teachers/, then its
-# student (DAgger from it and the shipped pre-trained student), scored the same way. Run again with
-# the same clone to resume; `save` copies the clone's checkpoints into checkpoints/ (stop the run
-# first), from which a new clone resumes.
-# Usage: [SPEEDS="5 7" THREADS=1] bash reports/exploration/mirror/narrow/run.sh CLONE [save]
+# student (DAgger from it and the shipped pre-trained student), scored the same way. SEED (default
+# main's 0) sets params.yaml's top-level seed: another draw, kept in seed<SEED>/ instead of here.
+# Run again with the same clone to resume; `save` copies the clone's checkpoints into checkpoints/
+# (stop the run first), from which a new clone resumes.
+# Usage: [SPEEDS="5 7" THREADS=1 SEED=1] bash reports/exploration/mirror/narrow/run.sh CLONE [save]
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
-here=$main/reports/exploration/mirror/narrow
+here=$main/reports/exploration/mirror/narrow${SEED:+/seed$SEED}
 source "$main/reports/exploration/lib.sh"
 export SPEEDS=${SPEEDS:-5}
-THREADS=${THREADS:-2} continue_probes "$here" "$here/narrow_teacher.patch" scratch "$1" "${2:-}"
+THREADS=${THREADS:-2} continue_probes "$here" "$main/reports/exploration/mirror/narrow/narrow_teacher.patch" scratch "$1" "${2:-}"
