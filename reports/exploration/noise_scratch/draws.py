@@ -115,15 +115,22 @@ def curve_table(draws: dict[str, Path], v: int = 5) -> None:
               + f"  {100 * shipped.get(b, float('nan')):7.1f}")
 
 
-def teachers_against_mains(last: int, bound: float) -> tuple[dict, dict, float, float]:
-    """Print the teachers of the draws with seeds 0 .. ``last`` beside main's three and the
-    condition that they average ``bound`` points above main's; return the draws' folders, their
-    teachers and both averages. Exits while the last draw's teacher is not scored."""
+def teachers_against_mains(last: int, bound: float, draws: dict[str, Path] | None = None,
+                           label: str = "held at -1.0", kind: str = "-1.0") -> tuple[dict, dict, float, float]:
+    """Print the teachers of the draws beside main's three and the condition that they average
+    ``bound`` points above main's; return the draws' folders, their teachers and both averages.
+    Exits while the last draw's teacher is not scored.
+
+    :param last: the -1.0 draws with seeds 0 .. ``last``, unless ``draws`` is given
+    :param draws: another recipe's draws' folders, by label
+    :param label: the draws' name in the teacher lines
+    :param kind: the draws' name in the condition's line
+    """
     print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    draws = folders(last)
+    draws = folders(last) if draws is None else draws
     if not scored(list(draws.values())[-1], "teacher"):
         raise SystemExit("teacher: not scored yet")
-    teachers, ours, base = side_by_side("teacher", "held at -1.0", draws)
-    print(f"condition 1: the -1.0 teachers average {ours:.2f} % against main's {base:.2f} %; "
+    teachers, ours, base = side_by_side("teacher", label, draws)
+    print(f"condition 1: the {kind} teachers average {ours:.2f} % against main's {base:.2f} %; "
           f"at least {base + bound:.2f} asked: {verdict(ours >= base + bound)}")
     return draws, teachers, ours, base

@@ -11,7 +11,8 @@
 # Usage: [SPEEDS="5 7" THREADS=1 SEED=1] bash reports/exploration/mirror/narrow/run.sh CLONE [save]
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
-here=$main/reports/exploration/mirror/narrow${SEED:+/seed$SEED}
+narrow=$main/reports/exploration/mirror/narrow
+here=$narrow${SEED:+/seed$SEED}
 source "$main/reports/exploration/lib.sh"
 export SPEEDS=${SPEEDS:-5}
-THREADS=${THREADS:-2} continue_probes "$here" "$main/reports/exploration/mirror/narrow/narrow_teacher.patch" scratch "$1" "${2:-}"
+THREADS=${THREADS:-2} continue_probes "$here" "$narrow/narrow_teacher.patch" scratch "$1" "${2:-}"

@@ -19,17 +19,14 @@ FOLDERS = {"seed 0 (narrow/)": HERE.parent, "seed 1 (seed1/)": HERE}
 
 
 def main() -> None:
-    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    if not draws["scored"](HERE, "teacher"):
-        raise SystemExit("teacher: not scored yet")
-    teachers, ours, base = draws["side_by_side"]("teacher", "two passes of [180, 180]", FOLDERS)
-    print(f"condition 1: the two narrow teachers average {ours:.2f} % against main's {base:.2f} %; "
-          f"at least {base + TEACHER_BOUND:.2f} asked: {verdict(ours >= base + TEACHER_BOUND)}")
+    _, teachers, _, base = draws["teachers_against_mains"](1, TEACHER_BOUND, FOLDERS,
+                                                          "two passes of [180, 180]", "two narrow")
     lowest = min(run["success"] for run in teachers.values())
     print(f"condition 2: the lower narrow teacher {lowest:.2f} %, at least {base:.2f} asked: "
           f"{verdict(lowest >= base)}")
     draws["probes"](HERE, teachers["seed 1 (seed1/)"], (3, 4))
-    print("information, not a condition: " + draws["welch"](teachers.values(), draws["mains"]("teacher").values()))
+    difference = draws["welch"](teachers.values(), draws["mains"]("teacher").values())
+    print(f"information, not a condition: {difference}")
     draws["first"]["student_condition"](HERE, "from this draw's teacher", 5)
     draws["curve_table"](FOLDERS)
 
