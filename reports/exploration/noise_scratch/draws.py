@@ -1,4 +1,4 @@
-"""Helpers the later draws' compare.py share (``seed1/``, ``seed2/``, ``../paper_budget/``): the
+"""Helpers the later draws' compare.py share (``seed1/``, ``seed2/``, ``../paper_budget/``, ``../mirror/``): the
 draws of the 5 m/s teacher held at log_std -1.0 from the first decision, and their students, side
 by side with main's recipe's draws over the same 300 forests (evaluation forests, seeds 1001 and
 1002; three at 5 m/s, two at 3 and 7), and the probes of each rule's time-out and imitability conditions."""
@@ -92,13 +92,18 @@ def probes(folder: Path, teacher: dict, numbers: tuple[int, int], v: int = 5) ->
     time_outs = teacher["failures"]["time_out"]
     print(f"condition {numbers[0]}: {time_outs} time-outs, at most {MAX_TIME_OUTS} asked: "
           f"{verdict(time_outs <= MAX_TIME_OUTS)}")
+    imitable_condition(folder, numbers[1], v)
+
+
+def imitable_condition(folder: Path, number: int, v: int = 5) -> None:
+    """Print the imitability condition (numbered ``number``) for the ``v`` m/s teacher in ``folder``."""
     actions = imitable(folder, v)
     if actions is None:
-        print(f"condition {numbers[1]}: teacher_actions.txt has no line for teacher_{v}ms yet")
+        print(f"condition {number}: teacher_actions.txt has no line for teacher_{v}ms yet")
         return
     edge, change = actions
     ok = max(edge) <= MAX_EDGE and max(change) <= MAX_CHANGE
-    print(f"condition {numbers[1]}: at the edge x/y/z {edge} % (at most {MAX_EDGE} asked), mean change "
+    print(f"condition {number}: at the edge x/y/z {edge} % (at most {MAX_EDGE} asked), mean change "
           f"{change} (at most {MAX_CHANGE} asked): {verdict(ok)}")
 
 
