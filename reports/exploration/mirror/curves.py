@@ -14,7 +14,8 @@ MAIN = {"shipped": HERE.parent.parent / "curves" / "teacher_5ms.csv",
         "session46": HERE.parent / "hardware" / "chain_5ms_session46" / "teacher_5ms_curve.csv"}
 TRIES = {**{t: HERE / t / "curve_teacher_5ms.csv" for t in ("second_try", "third_try")},
          **{t: HERE / t / "scores" / "curve_teacher_5ms.csv" for t in ("symmetric", "one_pass", "narrow")},
-         "narrow seed1": HERE / "narrow" / "seed1" / "scores" / "curve_teacher_5ms.csv"}
+         "narrow seed1": HERE / "narrow" / "seed1" / "scores" / "curve_teacher_5ms.csv",
+         "narrow_noise": HERE / "narrow_noise" / "scores" / "curve_teacher_5ms.csv"}
 
 
 def binned(path: Path) -> pd.Series:
