@@ -44,9 +44,10 @@ def main() -> None:
     print("the ingredients")
     ingredients(teacher)
     first["student_condition"](HERE, "from the narrow -1.0 teacher", 4)
-    draws["curve_table"]({"  both (narrow_noise/)": HERE,
-                          "narrow (../narrow/, seed 0)": HERE.parent / "narrow",
-                          "  -1.0 (noise_scratch/, seed 0)": draws["folders"](0)["seed 0 (noise_scratch/)"]})
+    seed_0 = {recipe: next(iter(folders.values())) for recipe, folders in INGREDIENTS.items()}
+    # Labels padded to the table's 6-wide columns (curve_table prints the text before " (").
+    draws["curve_table"]({"  both (narrow_noise/)": HERE, "narrow (seed 0)": seed_0["two narrow passes"],
+                          "  -1.0 (seed 0)": seed_0["held at -1.0"]})
 
 
 if __name__ == "__main__":
