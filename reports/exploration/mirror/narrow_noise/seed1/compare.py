@@ -10,14 +10,30 @@ the same 300 forests (evaluation forests, seeds 1001 and 1002): the rule in READ
 import runpy
 from pathlib import Path
 
+from replicate.evaluation.table2 import PAPER as TABLE_II
+
 HERE = Path(__file__).parent
 EXPLORATION = HERE.parents[2]
 # Loaded by path: several exploration folders hold a compare.py.
 draws = runpy.run_path(str(EXPLORATION / "noise_scratch" / "draws.py"), run_name="draws")
 first, entropy, line, verdict = draws["first"], draws["entropy"], draws["line"], draws["verdict"]
 FOLDERS = {"seed 0 (narrow_noise/)": HERE.parent, "seed 1 (seed1/)": HERE}
-PAPER_TABLE_II = 96.0  # % on the evaluation forests, the descriptive reading's bound
-LUCKY = 94.82  # %, the -1.0 draws' average over 300 forests (noise_scratch/), the descriptive reading's bound
+PAPER_TABLE_II = TABLE_II[5.0, "teacher"][2]  # % on the evaluation forests, a descriptive reading's bound
+
+
+def readings(teachers: dict) -> None:
+    """Print the two descriptive readings fixed in README.md before this draw was scored."""
+    on_eval_forests = {name: entropy["pooled"]([folder / "scores" / "teacher_5ms.json"])["success"]
+                       for name, folder in FOLDERS.items()}
+    print(f"\nreadings (not conditions): on the evaluation forests "
+          + ", ".join(f"{name.split(' (')[0]} {score:.1f} %" for name, score in on_eval_forests.items())
+          + f", the paper's {PAPER_TABLE_II:.1f}: "
+          + ("both draws reach the paper there" if min(on_eval_forests.values()) >= PAPER_TABLE_II
+             else "not both reach the paper"))
+    lucky = draws["average"](entropy["ours"](folder, "teacher", 5) for folder in draws["folders"](2).values())
+    this, seed_0 = (teachers[name]["success"] for name in ("seed 1 (seed1/)", "seed 0 (narrow_noise/)"))
+    print(f"  this draw {this:.2f} % over the 300 forests, the -1.0 draws' average {lucky:.2f}: "
+          + (f"the first draw's {seed_0:.2f} % reads as lucky" if this <= lucky else "above it"))
 
 
 def main() -> None:
@@ -38,13 +54,7 @@ def main() -> None:
         print(f"the student of {name}:")
         first["student_condition"](folder, f"from the {name.split(' (')[0]} teacher", 5)
 
-    this = teachers["seed 1 (seed1/)"]
-    on_eval_forests = entropy["pooled"]([HERE / "scores" / "teacher_5ms.json"])["success"]
-    print(f"\nreadings (not conditions): this draw {on_eval_forests:.1f} % on the evaluation forests, "
-          f"the paper's {PAPER_TABLE_II:.1f}: "
-          + ("both draws reach the paper there" if on_eval_forests >= PAPER_TABLE_II else "below the paper"))
-    print(f"  this draw {this['success']:.2f} % over the 300 forests, the -1.0 draws' average {LUCKY:.2f}: "
-          + ("the first draw's 97.53 % reads as lucky" if this["success"] <= LUCKY else "above it"))
+    readings(teachers)
     print(f"information, not a condition: "
           f"{draws['welch'](teachers.values(), draws['mains']('teacher').values())}")
     draws["curve_table"](FOLDERS)
