@@ -80,7 +80,8 @@ def teacher_conditions(v: int) -> bool | None:
              f"at the edge x/y/z {actions[0]} % (at most {draws['MAX_EDGE']}), mean change {actions[1]} "
              f"(at most {draws['MAX_CHANGE']})")
           + f": {verdict(ok_time and ok_actions)}")
-    return ok and ok_time and ok_actions and vx_condition(teacher, v)
+    ok_vx = vx_condition(teacher, v)  # printed whatever the others say
+    return ok and ok_time and ok_actions and ok_vx
 
 
 def student_condition(v: int) -> bool | None:
