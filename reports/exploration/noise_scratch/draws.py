@@ -86,25 +86,27 @@ def imitable(folder: Path, v: int = 5) -> tuple[list[float], list[float]] | None
     return None
 
 
-def probes(folder: Path, teacher: dict, numbers: tuple[int, int], v: int = 5) -> None:
+def probes(folder: Path, teacher: dict, numbers: tuple[int, int], v: int = 5) -> bool:
     """Print the time-out and imitability conditions (numbered ``numbers``) for the ``v`` m/s teacher
-    in ``folder``."""
+    in ``folder``; return whether both hold."""
     time_outs = teacher["failures"]["time_out"]
     print(f"condition {numbers[0]}: {time_outs} time-outs, at most {MAX_TIME_OUTS} asked: "
           f"{verdict(time_outs <= MAX_TIME_OUTS)}")
-    imitable_condition(folder, numbers[1], v)
+    return imitable_condition(folder, numbers[1], v) and time_outs <= MAX_TIME_OUTS
 
 
-def imitable_condition(folder: Path, number: int, v: int = 5) -> None:
-    """Print the imitability condition (numbered ``number``) for the ``v`` m/s teacher in ``folder``."""
+def imitable_condition(folder: Path, number: int, v: int = 5) -> bool:
+    """Print the imitability condition (numbered ``number``) for the ``v`` m/s teacher in ``folder``;
+    return whether it holds (False while teacher_actions.txt has no line for it)."""
     actions = imitable(folder, v)
     if actions is None:
         print(f"condition {number}: teacher_actions.txt has no line for teacher_{v}ms yet")
-        return
+        return False
     edge, change = actions
     ok = max(edge) <= MAX_EDGE and max(change) <= MAX_CHANGE
     print(f"condition {number}: at the edge x/y/z {edge} % (at most {MAX_EDGE} asked), mean change "
           f"{change} (at most {MAX_CHANGE} asked): {verdict(ok)}")
+    return ok
 
 
 def curve_table(draws: dict[str, Path], v: int = 5) -> None:

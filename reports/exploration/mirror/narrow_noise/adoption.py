@@ -71,17 +71,9 @@ def teacher_conditions(v: int) -> bool | None:
     ok = teacher["success"] >= bound
     print(f"condition 2: {teacher['success']:.2f} %, at least {bound:.2f} asked (main's two draws' "
           f"average + {first['MARGIN']:.0f}): {verdict(ok)}")
-    time_outs = teacher["failures"]["time_out"]
-    ok_time = time_outs <= draws["MAX_TIME_OUTS"]
-    actions = draws["imitable"](HERE, v)
-    ok_actions = actions is not None and max(actions[0]) <= draws["MAX_EDGE"] and max(actions[1]) <= draws["MAX_CHANGE"]
-    print(f"condition 3: {time_outs} time-outs (at most {draws['MAX_TIME_OUTS']}); "
-          + ("teacher_actions.txt has no line for it yet" if actions is None else
-             f"at the edge x/y/z {actions[0]} % (at most {draws['MAX_EDGE']}), mean change {actions[1]} "
-             f"(at most {draws['MAX_CHANGE']})")
-          + f": {verdict(ok_time and ok_actions)}")
+    ok_probes = draws["probes"](HERE, teacher, (3, 3), v)
     ok_vx = vx_condition(teacher, v)  # printed whatever the others say
-    return ok and ok_time and ok_actions and ok_vx
+    return ok and ok_probes and ok_vx
 
 
 def student_condition(v: int) -> bool | None:
