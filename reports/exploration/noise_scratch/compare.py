@@ -59,23 +59,26 @@ def teacher_conditions(here: Path, name: str) -> dict:
     return teacher
 
 
-def student_condition(here: Path, name: str, condition: int) -> None:
-    """Print the student scored in ``here``/scores, if any, against the shipped one.
+def student_condition(here: Path, name: str, condition: int, v: int = 5) -> bool | None:
+    """Print the ``v`` m/s student scored in ``here``/scores, if any, against the shipped one.
 
     :param here: the probe's folder
     :param name: the student's name in the printout
     :param condition: the condition's number in the probe's rule
+    :param v: the speed
+    :return: whether it scores at least the shipped student's less 2 points (None: not scored yet)
     """
-    if not (here / "scores" / "student_5ms_seed1002.json").exists():
+    if not (here / "scores" / f"student_{v}ms_seed1002.json").exists():
         print("student: not scored yet")
-        return
-    student, shipped = entropy["ours"](here, "student", 5), entropy["shipped"]("student", 5)
+        return None
+    student, shipped = entropy["ours"](here, "student", v), entropy["shipped"]("student", v)
     print("student")
     print(line(name, student))
     print(line("shipped", shipped))
     bound = shipped["success"] + STUDENT_MARGIN
-    print(f"condition {condition}: at least {bound:.2f} asked: "
-          f"{'met' if student['success'] >= bound else 'NOT met'}")
+    ok = student["success"] >= bound
+    print(f"condition {condition}: at least {bound:.2f} asked: {'met' if ok else 'NOT met'}")
+    return ok
 
 
 def curve_table(here: Path, name: str) -> None:

@@ -8,8 +8,6 @@ and mean v_x, and every speed's student against the shipped one; last the descri
     python reports/exploration/mirror/narrow_noise/adoption.py     # from the repository root
 """
 
-import contextlib
-import io
 import json
 import runpy
 from pathlib import Path
@@ -28,20 +26,14 @@ NEW_SPEEDS = (3, 7)  # the 5 m/s teachers answer to seed1/'s rule
 def condition_1() -> bool | None:
     """Print seed1/compare.py's conditions; return whether all five are met for both draws (None:
     none missed, but not both students scored)."""
-    printout = io.StringIO()
-    with contextlib.redirect_stdout(printout):
-        runpy.run_path(str(HERE / "seed1" / "compare.py"), run_name="__main__")
-    conditions = [text for text in printout.getvalue().splitlines() if text.startswith("condition ")]
-    students = [text for text in conditions if text.startswith("condition 5")]
-    missed = any("NOT met" in text for text in conditions)
     print("condition 1, seed1/compare.py's five conditions at 5 m/s:")
-    for text in conditions:
-        print(f"  {text}")
-    if not missed and len(students) < 2:
-        print(f"  {len(students)} of the 2 students scored: not all of it scored yet")
+    seed1 = runpy.run_path(str(HERE / "seed1" / "compare.py"), run_name="seed1")
+    _, verdicts = seed1["conditions"]()
+    if False not in verdicts and None in verdicts:
+        print("condition 1: not all of it scored yet")
         return None
-    print(f"  {verdict(not missed)}")
-    return not missed
+    print(f"condition 1: {verdict(all(verdicts))}")
+    return all(verdicts)
 
 
 def vx_condition(teacher: dict, v: int) -> bool:
@@ -78,17 +70,7 @@ def teacher_conditions(v: int) -> bool | None:
 
 def student_condition(v: int) -> bool | None:
     """Print condition 5 at ``v`` m/s; return whether it holds (None: not scored)."""
-    if not draws["scored"](HERE, "student", v):
-        print("condition 5: student not scored yet")
-        return None
-    student, shipped = entropy["ours"](HERE, "student", v), entropy["shipped"]("student", v)
-    print(line("student, from the seed-0 teacher", student))
-    print(line("student, shipped", shipped))
-    bound = shipped["success"] + first["STUDENT_MARGIN"]
-    ok = student["success"] >= bound
-    print(f"condition 5: at least {bound:.2f} asked (the shipped student's less "
-          f"{-first['STUDENT_MARGIN']:.0f}): {verdict(ok)}")
-    return ok
+    return first["student_condition"](HERE, "from the seed-0 teacher", 5, v)
 
 
 def readings() -> None:

@@ -36,10 +36,12 @@ def readings(teachers: dict) -> None:
           + (f"the first draw's {seed_0:.2f} % reads as lucky" if this <= lucky else "above it"))
 
 
-def main() -> None:
-    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
-    if not draws["scored"](HERE, "teacher"):
-        raise SystemExit("teacher: not scored yet")
+def conditions() -> tuple[dict, list]:
+    """Print the teachers and the rule's five conditions.
+
+    :return: the two teachers' pooled scores by name, and the verdicts of conditions 1, 2, 3 and 4
+        together, then each student's condition 5 (None where a student is not scored yet)
+    """
     teachers, ours, base = draws["side_by_side"]("teacher", "narrow passes held at -1.0", FOLDERS)
     budget = entropy["ours"](EXPLORATION / "paper_budget", "teacher", 5)
     print(line("main's recipe, 250 M decisions (paper_budget/)", budget))
@@ -49,16 +51,23 @@ def main() -> None:
     lowest = min(run["success"] for run in teachers.values())
     print(f"condition 2: the lower teacher {lowest:.2f} %, at least {bound:.2f} asked (main's "
           f"{base:.2f} + {first['MARGIN']:.0f}): {verdict(lowest >= bound)}")
-    draws["probes"](HERE, teachers["seed 1 (seed1/)"], (3, 4))
+    verdicts = [ours >= budget["success"], lowest >= bound,
+                draws["probes"](HERE, teachers["seed 1 (seed1/)"], (3, 4))]
     for name, folder in FOLDERS.items():
         print(f"the student of {name}:")
-        first["student_condition"](folder, f"from the {name.split(' (')[0]} teacher", 5)
+        verdicts.append(first["student_condition"](folder, f"from the {name.split(' (')[0]} teacher", 5))
+    return teachers, verdicts
 
+
+def main() -> None:
+    print("# 5 m/s, 100 M decisions, 300 forests (1,500 drones) per policy")
+    if not draws["scored"](HERE, "teacher"):
+        raise SystemExit("teacher: not scored yet")
+    teachers, _ = conditions()
     readings(teachers)
     print(f"information, not a condition: "
           f"{draws['welch'](teachers.values(), draws['mains']('teacher').values())}")
     draws["curve_table"](FOLDERS)
-
 
 if __name__ == "__main__":
     main()
