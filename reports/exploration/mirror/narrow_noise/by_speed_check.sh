@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Condition 2 of the rule for adopting this recipe at 5 m/s only (README.md): main's code before the
-# adoption (BEFORE) and after it (AFTER) write the same forests (params.yaml's), and train the tiny
+# Condition 2 of the rule for adopting this recipe at 5 m/s only (README.md): main's code at commit
+# BEFORE and the same with by_speed.patch applied (AFTER) write the same forests (params.yaml's), and train the tiny
 # configuration's 3 and 7 m/s teachers, the 3 m/s student pre-training and its DAgger to equal
 # weights and normalisation; AFTER's 5 m/s teacher, whose settings come from params-tiny.yaml's
 # teacher.by_speed, equals BEFORE with this folder's patch and those settings given to every speed.
 # Prints one line per output.
-# Usage: bash reports/exploration/mirror/narrow_noise/by_speed_check.sh BEFORE AFTER
+# Usage: bash reports/exploration/mirror/narrow_noise/by_speed_check.sh BEFORE
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
 work=$(mktemp -d)
@@ -23,7 +23,8 @@ train() {  # train DIR STAGE@SPEED...
 }
 for side in before after patched; do git clone -q "$main" "$work/$side"; done
 git -C "$work/before" checkout -q "$1"
-git -C "$work/after" checkout -q "$2"
+git -C "$work/after" checkout -q "$1"
+git -C "$work/after" apply "$main/reports/exploration/mirror/narrow_noise/by_speed.patch"
 git -C "$work/patched" checkout -q "$1"
 git -C "$work/patched" apply "$main/reports/exploration/mirror/narrow_noise/narrow_noise_teacher.patch"
 # the patch's settings for every speed = AFTER's params-tiny.yaml teacher.by_speed.5
@@ -52,6 +53,8 @@ for side, name in pairs:
     weights = wa.keys() == wb.keys() and all(torch.equal(wa[k], wb[k]) for k in wa)
     with np.load(a / "normalization.npz") as na, np.load(b / "normalization.npz") as nb:
         normalization = all(np.array_equal(na[k], nb[k]) for k in na.files)
-    print(f"{name}: after against {side}: weights {'equal' if weights else 'DIFFER'}, "
+    # the tiny widths show these are the runs above, not the shipped policies the clones hold
+    widths = [tuple(v.shape)[0] for k, v in wb.items() if k.endswith("weight")][:-1]
+    print(f"{name} (widths {widths}): after against {side}: weights {'equal' if weights else 'DIFFER'}, "
           f"normalisation {'equal' if normalization else 'DIFFERS'}")
 PY
