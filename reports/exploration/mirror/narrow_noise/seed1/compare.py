@@ -69,5 +69,6 @@ def main() -> None:
           f"{draws['welch'](teachers.values(), draws['mains']('teacher').values())}")
     draws["curve_table"](FOLDERS)
 
+
 if __name__ == "__main__":
     main()
