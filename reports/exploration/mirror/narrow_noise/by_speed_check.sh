@@ -10,12 +10,15 @@ set -euo pipefail
 main=$(cd "$(dirname "$0")/../../../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-train() {  # train DIR STAGE@SPEED...
+train() {  # train DIR [full] STAGE@SPEED...: with `full`, keep params.yaml's forests in full_forests/
   local dir=$1 item
   shift
   (cd "$dir" && export PYTHONPATH=$dir/src
-   "$main/.venv/bin/replicate" forests > /dev/null
-   cp -r data/forests full_forests
+   if [ "$1" = full ]; then
+     "$main/.venv/bin/replicate" forests > /dev/null
+     cp -r data/forests full_forests
+     shift
+   fi
    "$main/.venv/bin/replicate" --params params-tiny.yaml forests > /dev/null
    for item in "$@"; do
      "$main/.venv/bin/replicate" --params params-tiny.yaml "${item%@*}" --speed "${item#*@}" > /dev/null 2>&1
@@ -29,8 +32,8 @@ git -C "$work/patched" checkout -q "$1"
 git -C "$work/patched" apply "$main/reports/exploration/mirror/narrow_noise/narrow_noise_teacher.patch"
 # the patch's settings for every speed = AFTER's params-tiny.yaml teacher.by_speed.5
 sed -i 's/^  net_arch: \[32, 32\]$/  net_arch: [24, 24]\n  log_std_init: -1.0\n  symmetric: true/' "$work/patched/params-tiny.yaml"
-train "$work/before" teacher@3 teacher@7 student-pretrain@3 dagger@3
-train "$work/after" teacher@3 teacher@5 teacher@7 student-pretrain@3 dagger@3
+train "$work/before" full teacher@3 teacher@7 student-pretrain@3 dagger@3
+train "$work/after" full teacher@3 teacher@5 teacher@7 student-pretrain@3 dagger@3
 train "$work/patched" teacher@5
 "$main/.venv/bin/python" - "$work" <<'PY'
 import sys
