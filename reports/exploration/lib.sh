@@ -25,6 +25,10 @@
 #                                       each scored, then copied into HERE/teachers/
 #     students HERE                     DAgger from HERE/teachers/ side by side for each speed not
 #                                       scored yet, then scored
+#     student_from_teacher CLONE PATCH TEACHER HERE EDIT CHECK
+#                                       the 5 m/s student of the teacher folder TEACHER: make_clone
+#                                       CLONE PATCH 1 $SEED, `sed -i EDIT` on its params.yaml (which must
+#                                       then match CHECK), then students HERE
 #     save_checkpoints CLONE HERE       the clone's resumable teacher checkpoints into HERE/checkpoints/
 #     hand_over_73M HERE HAND_OVER      for each speed not started yet, the held-noise run's checkpoint at
 #                                       73 M decisions (commit 91da18a) through `python HAND_OVER V DIR`
@@ -140,6 +144,16 @@ students() {
     side_by_side dagger "${to_train[@]}"
     at_once "${to_train[*]}" score student "$here/scores"
   fi
+}
+
+student_from_teacher() {
+  local clone=$1 patch=$2 teacher=$3 here=$4 edit=$5 check=$6
+  make_clone "$clone" "$patch" 1 "${SEED:-}"
+  sed -i "$edit" "$clone/params.yaml"
+  grep -q "$check" "$clone/params.yaml"
+  use_clone "$clone"
+  rm -rf data/models/teacher_5ms && cp -r "$teacher" data/models/
+  SPEEDS=5 students "$here"
 }
 
 save_checkpoints() {

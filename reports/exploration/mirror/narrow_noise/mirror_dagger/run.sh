@@ -11,9 +11,5 @@ probe=$main/reports/exploration/mirror/narrow_noise/mirror_dagger
 here=$probe${SEED:+/seed$SEED}
 teachers=$probe/..${SEED:+/seed$SEED}/teachers
 source "$main/reports/exploration/lib.sh"
-make_clone "$1" "$probe/mirror_dagger.patch" 1 "${SEED:-}"
-sed -i 's/^  mirror: false  /  mirror: true   /' "$1/params.yaml"
-grep -q '^  mirror: true ' "$1/params.yaml"
-use_clone "$1"
-rm -rf data/models/teacher_5ms && cp -r "$teachers/teacher_5ms" data/models/
-SPEEDS=5 students "$here"
+student_from_teacher "$1" "$probe/mirror_dagger.patch" "$teachers/teacher_5ms" "$here" \
+  's/^  mirror: false  /  mirror: true   /' '^  mirror: true '
