@@ -11,9 +11,5 @@ main=$(cd "$(dirname "$0")/../../../../.." && pwd)
 probe=$main/reports/exploration/mirror/narrow_noise
 here=$probe/beta_095${SEED:+/seed$SEED}
 source "$main/reports/exploration/lib.sh"
-make_clone "$1" "$probe/narrow_noise_teacher.patch" 1 "${SEED:-}"
-sed -i 's/^beta: 0.99 /beta: 0.95 /' "$1/params.yaml"
-grep -q '^beta: 0.95 ' "$1/params.yaml"
-use_clone "$1"
-rm -rf data/models/teacher_5ms && cp -r "$probe${SEED:+/seed$SEED}/teachers/teacher_5ms" data/models/
-SPEEDS=5 students "$here"
+student_from_teacher "$1" "$probe/narrow_noise_teacher.patch" \
+  "$probe${SEED:+/seed$SEED}/teachers/teacher_5ms" "$here" 's/^beta: 0.99 /beta: 0.95 /' '^beta: 0.95 '
