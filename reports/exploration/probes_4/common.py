@@ -44,6 +44,19 @@ def evaluation_swarms(params: Params, policy: Policy) -> tuple[WorldConfig, Swar
     return config, world
 
 
+def nearest_neighbour(position: np.ndarray, alive: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per drone: distance to its nearest flying neighbour (inf if none) and the horizontal unit
+    vector away from it: (E, N), (E, N, 2)."""
+    rel = position[:, :, None] - position[:, None]  # rel[e, i, j] = p_i - p_j
+    d = np.linalg.norm(rel, axis=-1)
+    both = alive[:, :, None] & alive[:, None]
+    d = np.where(both & ~np.eye(position.shape[1], dtype=bool), d, np.inf)
+    j = d.argmin(axis=2)
+    away = np.take_along_axis(rel[..., :2], j[:, :, None, None], axis=2)[:, :, 0]
+    away /= np.maximum(np.linalg.norm(away, axis=-1, keepdims=True), 1e-9)
+    return d.min(axis=2), away
+
+
 def hit_cylinder(world: SwarmWorld, e: int, p: np.ndarray) -> int:
     """The cylinder a drone that crashed at ``p`` hit in episode ``e``: the nearest surface."""
     return int(np.argmin(np.hypot(*(world.centers[e] - p[:2]).T) - world.radii[e]))

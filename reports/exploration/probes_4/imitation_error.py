@@ -20,27 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
-from common import refly_evaluation
+from common import nearest_neighbour, refly_evaluation
 from replicate.policies import load_policy
 
 BINS = [0.0, 1.0, 1.5, 2.0, 3.0, np.inf]
 
 
-def nearest_neighbour(position: np.ndarray, alive: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per drone: distance to its nearest flying neighbour and the horizontal unit vector away
-    from it: (E, N), (E, N, 2)."""
-    rel = position[:, :, None] - position[:, None]  # rel[e, i, j] = p_i - p_j
-    d = np.linalg.norm(rel, axis=-1)
-    both = alive[:, :, None] & alive[:, None]
-    d = np.where(both & ~np.eye(position.shape[1], dtype=bool), d, np.inf)
-    j = d.argmin(axis=2)
-    away = np.take_along_axis(rel[..., :2], j[:, :, None, None], axis=2)[:, :, 0]
-    away /= np.maximum(np.linalg.norm(away, axis=-1, keepdims=True), 1e-9)
-    return d.min(axis=2), away
-
-
 def summarise(name: str, distance: np.ndarray, student: np.ndarray, teacher: np.ndarray,
-              away: np.ndarray | None) -> None:
+              away: np.ndarray) -> None:
     """Print one line per distance bin."""
     print(f"## {name} ({len(distance):,} decisions)")
     print("nearest neighbour | share | ||a_s - a_t||^2 | a_t away | a_s away")
@@ -49,10 +36,9 @@ def summarise(name: str, distance: np.ndarray, student: np.ndarray, teacher: np.
         m = (distance >= lo) & (distance < hi)
         if not m.any():
             continue
-        along = ("" if away is None else
-                 f" | {np.mean((teacher[m, :2] * away[m]).sum(1)):+.3f}"
-                 f" | {np.mean((student[m, :2] * away[m]).sum(1)):+.3f}")
-        print(f"{lo:g}-{hi:g} m | {m.mean():.1%} | {error[m].mean():.4f}{along}")
+        print(f"{lo:g}-{hi:g} m | {m.mean():.1%} | {error[m].mean():.4f}"
+              f" | {np.mean((teacher[m, :2] * away[m]).sum(1)):+.3f}"
+              f" | {np.mean((student[m, :2] * away[m]).sum(1)):+.3f}")
     print(f"all | 100% | {error.mean():.4f}")
 
 

@@ -14,7 +14,7 @@ import sys
 
 import numpy as np
 
-from common import refly_evaluation
+from common import nearest_neighbour, refly_evaluation
 from replicate import paths
 from replicate.cli import _worlds
 from replicate.world.forest import Forests
@@ -24,11 +24,8 @@ from replicate.world.swarm import SwarmWorld
 def nearest_flying_neighbour(world: SwarmWorld) -> np.ndarray:
     """Per flying drone: the distance to its nearest flying neighbour (inf if it flies alone),
     and its x."""
-    p = world.position
-    d = np.linalg.norm(p[:, :, None] - p[:, None], axis=-1)
-    both = world.alive[:, :, None] & world.alive[:, None]
-    d = np.where(both & ~np.eye(p.shape[1], dtype=bool), d, np.inf)
-    return np.stack([d.min(axis=2)[world.alive], p[..., 0][world.alive]], axis=1)
+    distance, _ = nearest_neighbour(world.position, world.alive)
+    return np.stack([distance[world.alive], world.position[..., 0][world.alive]], axis=1)
 
 
 def summarise(name: str, rows: np.ndarray) -> None:
