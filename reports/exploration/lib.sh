@@ -25,10 +25,12 @@
 #                                       each scored, then copied into HERE/teachers/
 #     students HERE                     DAgger from HERE/teachers/ side by side for each speed not
 #                                       scored yet, then scored
+#     edited_clone CLONE PATCH EDIT CHECK
+#                                       make_clone CLONE PATCH 1 $SEED, `sed -i EDIT` on its params.yaml
+#                                       (which must then match CHECK), then use_clone CLONE
 #     student_from_teacher CLONE PATCH TEACHER HERE EDIT CHECK
-#                                       the 5 m/s student of the teacher folder TEACHER: make_clone
-#                                       CLONE PATCH 1 $SEED, `sed -i EDIT` on its params.yaml (which must
-#                                       then match CHECK), then students HERE
+#                                       the 5 m/s student of the teacher folder TEACHER: edited_clone
+#                                       CLONE PATCH EDIT CHECK, then students HERE
 #     save_checkpoints CLONE HERE       the clone's resumable teacher checkpoints into HERE/checkpoints/
 #     hand_over_73M HERE HAND_OVER      for each speed not started yet, the held-noise run's checkpoint at
 #                                       73 M decisions (commit 91da18a) through `python HAND_OVER V DIR`
@@ -146,12 +148,17 @@ students() {
   fi
 }
 
-student_from_teacher() {
-  local clone=$1 patch=$2 teacher=$3 here=$4 edit=$5 check=$6
+edited_clone() {
+  local clone=$1 patch=$2 edit=$3 check=$4
   make_clone "$clone" "$patch" 1 "${SEED:-}"
   sed -i "$edit" "$clone/params.yaml"
   grep -q "$check" "$clone/params.yaml"
   use_clone "$clone"
+}
+
+student_from_teacher() {
+  local teacher=$3 here=$4
+  edited_clone "$1" "$2" "$5" "$6"
   rm -rf data/models/teacher_5ms && cp -r "$teacher" data/models/
   SPEEDS=5 students "$here"
 }

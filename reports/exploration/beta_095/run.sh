@@ -7,8 +7,5 @@
 set -euo pipefail
 main=$(cd "$(dirname "$0")/../../.." && pwd)
 source "$main/reports/exploration/lib.sh"
-make_clone "$1" "" 1
-sed -i 's/^beta: 0.99 /beta: 0.95 /' "$1/params.yaml"
-grep -q '^beta: 0.95 ' "$1/params.yaml"
-use_clone "$1"
+edited_clone "$1" "" 's/^beta: 0.99 /beta: 0.95 /' '^beta: 0.95 '
 SPEEDS=${SPEEDS:-3 7} students "$main/reports/exploration/beta_095"
